@@ -1,0 +1,402 @@
+// clothsim: the headless runner. Drives the same vtkClothSimulation source as the
+// ParaView GUI through every output time, optionally writes the series as a .pvd
+// (ParaView's vtkXMLPVDWriter, one .vtp per time), and prints, last, one JSON line
+// of figures for scripts and benchmarks.
+#include "vtkClothSimulation.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkXMLPVDWriter.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+const char* const Usage = R"(usage: clothsim [options]
+
+Simulates the hanging-cloth scene headless and writes a ParaView .pvd time series.
+
+  --scene NAME              scene to run: hanging (default)
+  --resolution NX NY        particles along x (weft) and z (warp), default 65 65
+  --spacing M               rest distance between particles, m (default 0.015625)
+  --areal-density KG_M2     fabric weight, kg/m^2 (default 0.2)
+  --c0 J                    stretch/compression energy scale C0, J (default 1000)
+  --stretch-damping RATE    stretch damping rate, 1/s (default 0.9)
+  --pinning NAME            none | corners | edge (default corners)
+  --duration S              simulated time, s (default 2)
+  --output-interval S       time between written frames, s (default 0.04)
+  --integrator NAME         explicit-euler (default; the only one so far)
+  --cfl C                   Courant number in (0, 1] (default 0.5)
+  --min-dt S, --max-dt S    time step bounds, s (default 1e-8, 1e-3)
+  --threads N               OpenMP threads (default: all cores)
+  --output FILE.pvd         where to write (default results/<scene>.pvd)
+  --no-output               simulate without writing files
+  --quiet                   no progress lines on stderr
+  --help                    this text
+
+Progress goes to stderr; the last line on stdout is one JSON object with
+particles, steps, simulated_s, wall_s, particle_steps_per_s, max_strain, min_z.
+)";
+
+struct UsageError : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+double parseNumber(const std::string& option, const std::string& text)
+{
+  std::size_t used = 0;
+  double value = 0.0;
+  try
+  {
+    value = std::stod(text, &used);
+  }
+  catch (const std::exception&)
+  {
+    used = 0;
+  }
+  if (used == 0 || used != text.size())
+  {
+    throw UsageError(option + " expects a number, got '" + text + "'");
+  }
+  return value;
+}
+
+int parseInteger(const std::string& option, const std::string& text)
+{
+  const double value = parseNumber(option, text);
+  if (value != std::floor(value) || std::abs(value) > std::numeric_limits<int>::max())
+  {
+    throw UsageError(option + " expects an integer, got '" + text + "'");
+  }
+  return static_cast<int>(value);
+}
+
+struct Options
+{
+  std::string scene = "hanging";
+  std::string output;
+  bool write = true;
+  bool quiet = false;
+  int threads = 0;
+};
+
+/// Applies the command line to the source; throws UsageError on a bad option.
+Options parse(int argc, char* argv[], vtkClothSimulation* source)
+{
+  Options options;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  std::size_t k = 0;
+  auto value = [&](const std::string& option) -> const std::string& {
+    if (k + 1 >= args.size())
+    {
+      throw UsageError(option + " needs a value");
+    }
+    return args[++k];
+  };
+  for (; k < args.size(); ++k)
+  {
+    const std::string& a = args[k];
+    if (a == "--help" || a == "-h")
+    {
+      std::cout << Usage;
+      std::exit(0);
+    }
+    else if (a == "--scene")
+    {
+      options.scene = value(a);
+      if (options.scene != "hanging")
+      {
+        throw UsageError("unknown scene '" + options.scene + "' (available: hanging)");
+      }
+    }
+    else if (a == "--resolution")
+    {
+      const int nx = parseInteger(a, value(a));
+      const int ny = parseInteger(a, value(a));
+      source->SetResolution(nx, ny);
+    }
+    else if (a == "--spacing")
+    {
+      source->SetSpacing(parseNumber(a, value(a)));
+    }
+    else if (a == "--areal-density")
+    {
+      source->SetArealDensity(parseNumber(a, value(a)));
+    }
+    else if (a == "--c0")
+    {
+      source->SetC0(parseNumber(a, value(a)));
+    }
+    else if (a == "--stretch-damping")
+    {
+      source->SetStretchDamping(parseNumber(a, value(a)));
+    }
+    else if (a == "--pinning")
+    {
+      const std::string& name = value(a);
+      if (name == "none")
+      {
+        source->SetPinning(vtkClothSimulation::PIN_NONE);
+      }
+      else if (name == "corners")
+      {
+        source->SetPinning(vtkClothSimulation::PIN_TOP_CORNERS);
+      }
+      else if (name == "edge")
+      {
+        source->SetPinning(vtkClothSimulation::PIN_TOP_EDGE);
+      }
+      else
+      {
+        throw UsageError("unknown pinning '" + name + "' (available: none, corners, edge)");
+      }
+    }
+    else if (a == "--duration")
+    {
+      source->SetDuration(parseNumber(a, value(a)));
+    }
+    else if (a == "--output-interval")
+    {
+      source->SetOutputInterval(parseNumber(a, value(a)));
+    }
+    else if (a == "--integrator")
+    {
+      const std::string& name = value(a);
+      if (name != "explicit-euler")
+      {
+        throw UsageError("unknown integrator '" + name + "' (available: explicit-euler)");
+      }
+      source->SetIntegrator(vtkClothSimulation::EXPLICIT_EULER);
+    }
+    else if (a == "--cfl")
+    {
+      source->SetCFL(parseNumber(a, value(a)));
+    }
+    else if (a == "--min-dt")
+    {
+      source->SetMinTimeStep(parseNumber(a, value(a)));
+    }
+    else if (a == "--max-dt")
+    {
+      source->SetMaxTimeStep(parseNumber(a, value(a)));
+    }
+    else if (a == "--threads")
+    {
+      options.threads = parseInteger(a, value(a));
+      if (options.threads < 1)
+      {
+        throw UsageError("--threads must be at least 1");
+      }
+    }
+    else if (a == "--output")
+    {
+      options.output = value(a);
+      options.write = true;
+    }
+    else if (a == "--no-output")
+    {
+      options.write = false;
+    }
+    else if (a == "--quiet")
+    {
+      options.quiet = true;
+    }
+    else
+    {
+      throw UsageError("unknown option '" + a + "' (see --help)");
+    }
+  }
+  if (options.write && options.output.empty())
+  {
+    options.output = "results/" + options.scene + ".pvd";
+  }
+  return options;
+}
+
+double fieldValue(vtkPolyData* data, const char* name)
+{
+  vtkDataArray* a = data ? data->GetFieldData()->GetArray(name) : nullptr;
+  return a ? a->GetTuple1(0) : std::numeric_limits<double>::quiet_NaN();
+}
+
+std::string jsonNumber(double v)
+{
+  if (!std::isfinite(v))
+  {
+    return "null";
+  }
+  std::ostringstream s;
+  s << std::setprecision(10) << v;
+  return s.str();
+}
+
+std::string jsonString(const std::string& text)
+{
+  std::string out = "\"";
+  for (char c : text)
+  {
+    if (c == '"' || c == '\\')
+    {
+      out += '\\';
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+struct ProgressReporter
+{
+  bool quiet = false;
+  bool failed = false;
+  std::vector<double> times;
+  double peakStrain = 0.0;
+  vtkClothSimulation* source = nullptr;
+};
+
+void onSourceEvent(vtkObject*, unsigned long event, void* clientData, void*)
+{
+  auto* r = static_cast<ProgressReporter*>(clientData);
+  if (event == vtkCommand::ErrorEvent)
+  {
+    r->failed = true;
+    return;
+  }
+  vtkPolyData* out = r->source->GetOutput();
+  r->peakStrain = std::max(r->peakStrain, fieldValue(out, "MaxStrain"));
+  if (!r->quiet)
+  {
+    const double t = fieldValue(out, "SimulationTime");
+    const double end = r->times.empty() ? t : r->times.back();
+    std::cerr << "clothsim: t = " << std::setw(8) << t << " s of " << end << " s, "
+              << static_cast<long long>(fieldValue(out, "StepCount")) << " steps, dt = "
+              << fieldValue(out, "TimeStep") << " s, max strain "
+              << fieldValue(out, "MaxStrain") << "\n";
+  }
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  vtkNew<vtkClothSimulation> source;
+  Options options;
+  try
+  {
+    options = parse(argc, argv, source);
+  }
+  catch (const UsageError& e)
+  {
+    std::cerr << "clothsim: " << e.what() << "\n";
+    return 2;
+  }
+  if (options.threads > 0)
+  {
+    omp_set_num_threads(options.threads);
+  }
+  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+
+  ProgressReporter reporter;
+  reporter.quiet = options.quiet;
+  reporter.source = source;
+  vtkNew<vtkCallbackCommand> callback;
+  callback->SetCallback(onSourceEvent);
+  callback->SetClientData(&reporter);
+  source->AddObserver(vtkCommand::ErrorEvent, callback);
+  source->AddObserver(vtkCommand::EndEvent, callback);
+
+  source->UpdateInformation();
+  if (reporter.failed)
+  {
+    return 1;
+  }
+  vtkInformation* info = source->GetOutputInformation(0);
+  const int count = info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  const double* times = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  reporter.times.assign(times, times + count);
+
+  const auto start = std::chrono::steady_clock::now();
+  bool ok = true;
+  if (options.write)
+  {
+    std::filesystem::path out(options.output);
+    if (out.has_parent_path())
+    {
+      std::error_code ec;
+      std::filesystem::create_directories(out.parent_path(), ec);
+      if (ec)
+      {
+        std::cerr << "clothsim: cannot create " << out.parent_path() << ": " << ec.message() << "\n";
+        return 1;
+      }
+    }
+    vtkNew<vtkXMLPVDWriter> writer;
+    writer->SetInputConnection(source->GetOutputPort());
+    writer->SetFileName(options.output.c_str());
+    writer->WriteAllTimeStepsOn();
+    writer->SetDataModeToAppended();
+    writer->SetCompressorTypeToZLib();
+    ok = writer->Write() != 0;
+  }
+  else
+  {
+    for (double t : reporter.times)
+    {
+      if (!source->UpdateTimeStep(t))
+      {
+        ok = false;
+        break;
+      }
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!ok || reporter.failed)
+  {
+    std::cerr << "clothsim: the simulation failed (see the error above)\n";
+    return 1;
+  }
+
+  vtkPolyData* last = source->GetOutput();
+  const double particles = static_cast<double>(last->GetNumberOfPoints());
+  const double steps = fieldValue(last, "StepCount");
+  double bounds[6];
+  last->GetBounds(bounds);
+  std::cout << "{\"scene\": " << jsonString(options.scene)
+            << ", \"resolution\": [" << source->GetResolution()[0] << ", "
+            << source->GetResolution()[1] << "]"
+            << ", \"particles\": " << static_cast<long long>(particles)
+            << ", \"threads\": " << threads
+            << ", \"steps\": " << static_cast<long long>(steps)
+            << ", \"frames\": " << reporter.times.size()
+            << ", \"simulated_s\": " << jsonNumber(fieldValue(last, "SimulationTime"))
+            << ", \"wall_s\": " << jsonNumber(wall)
+            << ", \"particle_steps_per_s\": " << jsonNumber(particles * steps / wall)
+            << ", \"wall_s_per_simulated_s\": "
+            << jsonNumber(wall / fieldValue(last, "SimulationTime"))
+            << ", \"max_strain\": " << jsonNumber(fieldValue(last, "MaxStrain"))
+            << ", \"peak_strain\": " << jsonNumber(reporter.peakStrain)
+            << ", \"min_z\": " << jsonNumber(bounds[4])
+            << ", \"kinetic_energy_J\": " << jsonNumber(fieldValue(last, "KineticEnergy"))
+            << ", \"output\": " << (options.write ? jsonString(options.output) : "null") << "}"
+            << std::endl;
+  return 0;
+}

@@ -1,0 +1,57 @@
+# Cloth simulation plugin for ParaView 5.11: Core (plain C++17 simulator), Plugin
+# (VTK/ParaView layer), the clothsim headless runner, tests and benchmarks.
+cmake_minimum_required(VERSION 3.16)
+# C as well as C++: ParaView's FindHDF5 needs the C language.
+project(ClothSimulation VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+# Shared libraries: a static build turns the plugin into an archive ParaView cannot load.
+set(BUILD_SHARED_LIBS ON)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+include(GNUInstallDirs)
+include(CTest)
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+add_subdirectory(Core)
+
+# Debian's ParaView/VTK targets link MPI::MPI_C and Python3::Module without
+# finding them for the components used here; find them first, with Debian's own
+# Python (the one ParaView's Python modules are built for), not one on PATH.
+find_package(MPI REQUIRED COMPONENTS C)
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python of Debian's ParaView")
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
+
+# Only the components actually used: a bare find_package(ParaView) asks for every
+# VTK third-party package (FFMPEG, GDAL, ...) and fails on Debian.
+find_package(ParaView 5.11 REQUIRED COMPONENTS VTKExtensionsIOCore)
+
+# paraview_plugin_build() add_subdirectory()s the folder holding paraview.plugin,
+# so that folder cannot be the project root (its binary folder is taken): the
+# plugin's descriptor and CMake live in Plugin/ (see README, "Layout").
+paraview_plugin_scan(
+  PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+  PROVIDES_PLUGINS cloth_plugins
+  ENABLE_BY_DEFAULT ON
+  HIDE_PLUGINS_FROM_CACHE ON)
+paraview_plugin_build(
+  RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  LIBRARY_SUBDIRECTORY "paraview-5.11/plugins"
+  PLUGINS ${cloth_plugins})
+
+# Where the built plugin library lands, for tests, the README and clothsim.
+set(CLOTH_PLUGIN_LIBRARY
+  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/ClothSimulation/ClothSimulation.so")
+
+add_subdirectory(Apps)
+add_subdirectory(Benchmarks)
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()

@@ -1,0 +1,48 @@
+// Adaptive explicit time step: CFL velocity bound, stiffness stability bound and
+// landing on output times (section 4).
+#include "AdaptiveTimeStep.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cloth
+{
+
+double stableTimeStep(const ForceSummary& summary, double spacing, const StepControl& control,
+  double previousStep)
+{
+  double h = control.maxStep;
+  if (previousStep > 0.0)
+  {
+    h = std::min(h, control.maxGrowth * previousStep);
+  }
+  if (summary.speedMax > 0.0)
+  {
+    h = std::min(h, control.cfl * spacing / summary.speedMax);
+  }
+  if (summary.omegaSquaredMax > 0.0)
+  {
+    h = std::min(h, 2.0 * control.cfl / std::sqrt(summary.omegaSquaredMax));
+  }
+  return h;
+}
+
+double landingTimeStep(double stableStep, double remaining, const StepControl& control)
+{
+  if (remaining <= stableStep)
+  {
+    return remaining;
+  }
+  // A relative slack keeps round-off from adding one needless tiny step.
+  const double steps = std::ceil(remaining / stableStep * (1.0 - 1e-12));
+  double h = remaining / steps;
+  if (h < control.minStep)
+  {
+    // Only when the stable step is within 2x of MinTimeStep: take the fewest
+    // steps of at least MinTimeStep that still land (each below 2 MinTimeStep).
+    h = remaining / std::max(1.0, std::floor(remaining / control.minStep));
+  }
+  return h;
+}
+
+} // namespace cloth

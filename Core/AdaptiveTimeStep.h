@@ -1,0 +1,29 @@
+// Adaptive time step of section 4 (the CFL condition) for the explicit step.
+// Two bounds, both scaled by the Courant number CFL:
+//   velocity:  no free particle moves more than CFL * sigma in one step;
+//   stiffness: h * omega_max <= 2 CFL, omega_max the Gershgorin bound of the
+//              stiffest mode; h omega < 2 is the stability limit of the
+//              symplectic Euler step for an oscillator (and the CFL condition of
+//              the wave equation on the grid).
+// The step never exceeds MaxTimeStep, grows by at most maxGrowth per step, and
+// is then shortened so that an integer number of equal steps lands exactly on
+// the next output time.
+#pragma once
+
+#include "ForceAssembly.h"
+#include "SimulationParameters.h"
+
+namespace cloth
+{
+
+/// The largest step the current configuration allows (s); may fall below
+/// control.minStep, which the caller reports as an error.
+double stableTimeStep(const ForceSummary& summary, double spacing, const StepControl& control,
+  double previousStep);
+
+/// The step to take (s) given the stable step and the time left to the next
+/// output (s): remaining / n with n the fewest equal steps no longer than
+/// stableStep. Never below control.minStep unless remaining itself is.
+double landingTimeStep(double stableStep, double remaining, const StepControl& control);
+
+} // namespace cloth

@@ -1,0 +1,15 @@
+# ClothCore: the simulator, plain C++17 + Eigen + OpenMP. No VTK or ParaView here.
+add_library(ClothCore
+  AdaptiveTimeStep.cxx
+  ClothGrid.cxx
+  ExplicitEuler.cxx
+  ForceAssembly.cxx
+  HangingScene.cxx
+  Simulation.cxx
+  SimulationParameters.cxx)
+target_include_directories(ClothCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(ClothCore PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
+target_compile_options(ClothCore PRIVATE -Wall -Wextra)
+set_target_properties(ClothCore PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS ClothCore LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")

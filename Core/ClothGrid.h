@@ -1,0 +1,36 @@
+// The particle grid of section 3.4 / Figure 7: particles at yarn crossings, ny rows
+// (index i, warp direction, "north" is i+1) by nx columns (index j, weft direction,
+// "east" is j+1), rest spacing sigma. Particle (i, j) is stored at i * nx + j.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace cloth
+{
+
+struct ClothGrid
+{
+  int nx = 0;         // columns (weft yarn count)
+  int ny = 0;         // rows (warp yarn count)
+  double spacing = 0; // sigma, rest distance between neighbours, m
+
+  std::size_t size() const { return static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny); }
+  std::size_t index(int i, int j) const
+  {
+    return static_cast<std::size_t>(i) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(j);
+  }
+  /// Cloth area (m^2) covered by the grid: (nx - 1) sigma by (ny - 1) sigma.
+  double area() const { return (nx - 1) * spacing * (ny - 1) * spacing; }
+};
+
+/// Throws std::invalid_argument naming the problem when the grid cannot carry the
+/// model (fewer than 2 particles in a direction, non-finite or non-positive sigma).
+void validateGrid(const ClothGrid& grid);
+
+/// Particle masses m = w a (section 3.4): a = sigma^2 inside, sigma^2/2 on edges,
+/// sigma^2/4 at corners, so the masses sum to w times the cloth area.
+/// arealDensity w in kg/m^2, result in kg.
+std::vector<double> particleMasses(const ClothGrid& grid, double arealDensity);
+
+} // namespace cloth

@@ -1,0 +1,29 @@
+// The dynamic state of the cloth, structure-of-arrays: positions (m) and
+// velocities (m/s) per particle, plus the fixed per-particle data the integrators
+// need (mass in kg, pinned flag). Pinned particles keep their position exactly.
+#pragma once
+
+#include "ClothGrid.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace cloth
+{
+
+struct ClothState
+{
+  ClothGrid grid;
+  std::vector<double> x, y, z;    // positions, m
+  std::vector<double> vx, vy, vz; // velocities, m/s
+  std::vector<double> mass;       // kg
+  std::vector<std::uint8_t> pinned; // 1: position prescribed, never integrated
+
+  double time = 0.0;           // simulated time, s
+  long long stepCount = 0;     // steps taken since t = 0
+  double lastTimeStep = 0.0;   // the most recent dt, s
+
+  std::size_t size() const { return grid.size(); }
+};
+
+} // namespace cloth

@@ -1,0 +1,53 @@
+// Assembly of the per-particle force (section 4, "particle_forces"): gravity, the
+// stretch/compression segments of eq. 6, 7, 18 and their damping (section 4.1).
+// Assembly gathers: each particle sums the segments to its four neighbours itself,
+// so threads never write the same memory and the result does not depend on the
+// thread count. The same pass measures what the adaptive step needs (stiffness,
+// speed) and the diagnostics the front ends show (strain, energies).
+#pragma once
+
+#include "ClothState.h"
+#include "SimulationParameters.h"
+
+#include <vector>
+
+namespace cloth
+{
+
+struct ForceField
+{
+  std::vector<double> fx, fy, fz; // total force per particle, N
+  std::vector<double> strain;     // per particle: largest (r - sigma)/sigma of its segments
+
+  void resize(std::size_t n)
+  {
+    fx.assign(n, 0.0);
+    fy.assign(n, 0.0);
+    fz.assign(n, 0.0);
+    strain.assign(n, 0.0);
+  }
+};
+
+struct ForceSummary
+{
+  // Upper bound (Gershgorin) of the squared angular frequency of the stiffest mode,
+  // rad^2/s^2, with each segment's stiffness taken at the length it could reach
+  // within the prediction step.
+  double omegaSquaredMax = 0.0;
+  double speedMax = 0.0;       // fastest free particle, m/s
+  double strainMax = 0.0;      // largest segment strain, dimensionless
+  double stretchEnergy = 0.0;  // sum of S and R over all segments, J
+  double gravityEnergy = 0.0;  // -sum m g.x, J (zero at the origin)
+  double kineticEnergy = 0.0;  // sum m v^2 / 2 over free particles, J
+  bool finite = true;          // false when a force or position is NaN/inf
+};
+
+/// Computes forces at the current state into `out` (resized as needed).
+/// predictionStep (s) is the longest step the caller may take next: segment
+/// stiffness is evaluated at the length reached if the current strain rate held
+/// for that long, because the wells stiffen as (strain)^3 and a bound from the
+/// present length alone lags behind a cloth that is being stretched.
+ForceSummary computeForces(const ClothState& state, const ModelParameters& model,
+  double predictionStep, ForceField& out);
+
+} // namespace cloth

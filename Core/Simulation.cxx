@@ -1,0 +1,122 @@
+// Main loop of section 4 with the explicit adaptive step, roll-back on failure.
+#include "Simulation.h"
+
+#include "AdaptiveTimeStep.h"
+#include "ExplicitEuler.h"
+#include "HangingScene.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace cloth
+{
+
+Simulation::Simulation(
+  const SceneParameters& scene, const ModelParameters& model, const StepControl& control)
+  : Model(model)
+  , Control(control)
+  , State(makeHangingCloth(scene, model))
+{
+  validate(control);
+  evaluateForces(Control.maxStep);
+  checkHealthy("in the initial state");
+}
+
+void Simulation::evaluateForces(double predictionStep)
+{
+  Summary = computeForces(State, Model, predictionStep, Forces);
+}
+
+void Simulation::checkHealthy(const char* when) const
+{
+  if (!Summary.finite || !(Summary.strainMax < DivergedStrain))
+  {
+    std::ostringstream msg;
+    msg << "simulation diverged " << when << " at t = " << State.time << " s (step "
+        << State.stepCount << "): ";
+    if (!Summary.finite)
+    {
+      msg << "a position, velocity or force is NaN or infinite";
+    }
+    else
+    {
+      msg << "a yarn segment reached strain " << Summary.strainMax;
+    }
+    msg << ". Lower CFL or MaxTimeStep, or check C0 and the forces applied";
+    throw SimulationError(msg.str());
+  }
+}
+
+double Simulation::step(double target)
+{
+  // Forces at x0, v0 are already evaluated (constructor, or the previous step),
+  // so the step size comes from this configuration.
+  const double stable = stableTimeStep(Summary, State.grid.spacing, Control, State.lastTimeStep);
+  if (stable < Control.minStep)
+  {
+    std::ostringstream msg;
+    msg << "the stable time step " << stable << " s fell below MinTimeStep " << Control.minStep
+        << " s at t = " << State.time
+        << " s: the cloth is too stiff for the explicit step here (largest strain "
+        << Summary.strainMax << "). Lower C0 or MinTimeStep";
+    throw SimulationError(msg.str());
+  }
+  const double remaining = target - State.time;
+  const double h = landingTimeStep(stable, remaining, Control);
+
+  explicitEulerStep(State, Forces, h);
+  State.time = (h >= remaining) ? target : State.time + h;
+  State.lastTimeStep = h;
+  ++State.stepCount;
+
+  evaluateForces(std::min(Control.maxStep, Control.maxGrowth * h));
+  checkHealthy("during the step");
+  return h;
+}
+
+bool Simulation::advanceTo(double time, const ProgressCallback& progress)
+{
+  if (!std::isfinite(time) || time < State.time)
+  {
+    std::ostringstream msg;
+    msg << "cannot advance to t = " << time << " s from t = " << State.time
+        << " s: the simulation only moves forward (reset it to go back)";
+    throw std::invalid_argument(msg.str());
+  }
+  const double start = State.time;
+  const ClothState lastGood = State;
+  const ForceField lastGoodForces = Forces;
+  const ForceSummary lastGoodSummary = Summary;
+  auto rollBack = [&]() {
+    State = lastGood;
+    Forces = lastGoodForces;
+    Summary = lastGoodSummary;
+  };
+
+  try
+  {
+    long long stepsThisCall = 0;
+    while (State.time < time)
+    {
+      step(time);
+      ++stepsThisCall;
+      if (progress && (stepsThisCall % 256) == 0 &&
+        !progress((State.time - start) / (time - start)))
+      {
+        return false;
+      }
+    }
+  }
+  catch (...)
+  {
+    rollBack();
+    throw;
+  }
+  if (progress)
+  {
+    progress(1.0);
+  }
+  return true;
+}
+
+} // namespace cloth

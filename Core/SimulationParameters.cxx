@@ -1,0 +1,79 @@
+// Validation of the simulation parameters: every numeric property is checked for
+// NaN, infinity and sign before any state is built, so a bad value never reaches
+// the force loop.
+#include "SimulationParameters.h"
+
+#include "ClothGrid.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace cloth
+{
+
+namespace
+{
+std::string describe(double value)
+{
+  std::ostringstream s;
+  s << value;
+  return s.str();
+}
+} // namespace
+
+void requirePositive(const char* name, double value, bool zeroAllowed)
+{
+  const bool ok = std::isfinite(value) && (zeroAllowed ? value >= 0.0 : value > 0.0);
+  if (!ok)
+  {
+    throw std::invalid_argument(std::string(name) + " must be a finite number " +
+      (zeroAllowed ? ">= 0" : "> 0") + " (got " + describe(value) + ")");
+  }
+}
+
+void validate(const SceneParameters& scene)
+{
+  validateGrid(ClothGrid{ scene.nx, scene.ny, scene.spacing });
+  if (scene.pinning != Pinning::None && scene.pinning != Pinning::TopCorners &&
+    scene.pinning != Pinning::TopEdge)
+  {
+    throw std::invalid_argument("Pinning must be 0 (none), 1 (two top corners) or 2 (top edge)");
+  }
+}
+
+void validate(const ModelParameters& model)
+{
+  requirePositive("ArealDensity", model.arealDensity);
+  requirePositive("C0", model.c0);
+  requirePositive("StretchDamping", model.stretchDamping, true);
+  if (!isFinite(model.gravity))
+  {
+    throw std::invalid_argument("Gravity must be a finite vector in m/s^2 (got " +
+      describe(model.gravity.x) + " " + describe(model.gravity.y) + " " +
+      describe(model.gravity.z) + ")");
+  }
+}
+
+void validate(const StepControl& control)
+{
+  requirePositive("CFL", control.cfl);
+  if (control.cfl > 1.0)
+  {
+    throw std::invalid_argument("CFL must be at most 1 (got " + describe(control.cfl) +
+      "): above 1 the explicit step is unstable");
+  }
+  requirePositive("MinTimeStep", control.minStep);
+  requirePositive("MaxTimeStep", control.maxStep);
+  if (control.minStep > control.maxStep)
+  {
+    throw std::invalid_argument("MinTimeStep (" + describe(control.minStep) +
+      " s) must not exceed MaxTimeStep (" + describe(control.maxStep) + " s)");
+  }
+  if (!std::isfinite(control.maxGrowth) || control.maxGrowth < 1.0)
+  {
+    throw std::invalid_argument("the time step growth factor must be >= 1");
+  }
+}
+
+} // namespace cloth

@@ -1,0 +1,52 @@
+// The user-facing parameters of a simulation, in SI units, and their validation.
+// Names follow the ParaView properties (Plugin/ClothSimulation.xml) so an error
+// message names the property the user has to change.
+#pragma once
+
+#include "Vec3.h"
+
+namespace cloth
+{
+
+/// Which particles are held in place (pinned) in the hanging scene.
+enum class Pinning
+{
+  None = 0,
+  TopCorners = 1, // the two corners of the top row
+  TopEdge = 2     // every particle of the top row
+};
+
+struct SceneParameters
+{
+  int nx = 65;                   // Resolution[0], particles along the weft (x)
+  int ny = 65;                   // Resolution[1], particles along the warp (z)
+  double spacing = 1.0 / 64.0;   // Spacing, rest distance sigma in m (1 m x 1 m by default)
+  Pinning pinning = Pinning::TopCorners;
+};
+
+struct ModelParameters
+{
+  double arealDensity = 0.2;     // ArealDensity, kg/m^2 (w_m of section 3.4; 200 g/m^2 cotton)
+  double c0 = 1000.0;            // C0, energy scale of one yarn segment (eq. 6, 7), J
+  double stretchDamping = 0.9;   // StretchDamping, decay rate of stretch oscillations (section 4.1), 1/s
+  Vec3 gravity{ 0.0, 0.0, -9.81 }; // Gravity, m/s^2 (z is up)
+};
+
+struct StepControl
+{
+  double cfl = 0.5;              // CFL, Courant number in (0, 1]
+  double minStep = 1e-8;         // MinTimeStep, s
+  double maxStep = 1e-3;         // MaxTimeStep, s
+  double maxGrowth = 2.0;        // largest ratio between two consecutive adaptive steps
+};
+
+/// Each throws std::invalid_argument naming the offending property and its value.
+void validate(const SceneParameters& scene);
+void validate(const ModelParameters& model);
+void validate(const StepControl& control);
+
+/// Throws std::invalid_argument unless value is finite and > 0 (or >= 0 when
+/// zeroAllowed); the message is "<name> must be ... (got <value>)".
+void requirePositive(const char* name, double value, bool zeroAllowed = false);
+
+} // namespace cloth

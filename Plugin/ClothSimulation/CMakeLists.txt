@@ -1,0 +1,3 @@
+vtk_module_add_module(ClothSimulation::vtkClothSimulation
+  CLASSES vtkClothSimulation)
+vtk_module_link(ClothSimulation::vtkClothSimulation PRIVATE ClothCore)

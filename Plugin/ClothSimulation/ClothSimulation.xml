@@ -1,0 +1,173 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="sources">
+    <SourceProxy name="ClothSimulation" class="vtkClothSimulation" label="Cloth Simulation">
+      <Documentation
+        short_help="Particle cloth simulation (Breen/Kawabata particle model)."
+        long_help="Simulates a cloth with the particle model of 'Practical clothes modeling and simulation': particles at yarn crossings, stretch and compression wells (eq. 6, 7, 18) with stretch damping (section 4.1), gravity, explicit Euler with an adaptive (CFL) time step.">
+        A time-aware source: it advertises time steps 0, OutputInterval, ..., Duration.
+        Playing forward advances the cached simulation incrementally; stepping back in
+        time or changing any property restarts it from t = 0. SI units throughout
+        (m, kg, s, N, J). Output: a quad mesh with point arrays Velocity (m/s), Force (N),
+        Strain and Pinned, and field data SimulationTime, StepCount, TimeStep,
+        KineticEnergy, PotentialEnergy, StretchEnergy, GravityEnergy and MaxStrain.
+      </Documentation>
+
+      <IntVectorProperty name="Resolution" command="SetResolution"
+        number_of_elements="2" default_values="65 65">
+        <IntRangeDomain name="range" min="2 2" max="2049 2049" />
+        <Documentation>
+          Number of particles (yarn crossings) along the weft (x) and the warp (z). At
+          least 2 in each direction.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="Spacing" command="SetSpacing"
+        number_of_elements="1" default_values="0.015625">
+        <DoubleRangeDomain name="range" min="0.0001" max="1" />
+        <Documentation>
+          Rest distance sigma between neighbouring particles, in m (greater than 0). The
+          default 1/64 m makes the default 65 x 65 cloth 1 m x 1 m.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="ArealDensity" label="Areal Density" command="SetArealDensity"
+        number_of_elements="1" default_values="0.2">
+        <DoubleRangeDomain name="range" min="0.01" max="2" />
+        <Documentation>
+          Fabric weight in kg/m^2 (greater than 0; 0.2 is a 200 g/m^2 cotton). Particle
+          masses follow section 3.4: full area inside, half on edges, a quarter at corners.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="C0" command="SetC0"
+        number_of_elements="1" default_values="1000">
+        <DoubleRangeDomain name="range" min="1" max="100000" />
+        <Documentation>
+          C0: energy scale of one yarn segment in the stretch and compression wells
+          (paper eq. 6, 7, 10), in J (greater than 0). A segment at strain e carries the
+          tension 5 C0 e^4 / sigma (N).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="StretchDamping" label="Stretch Damping" command="SetStretchDamping"
+        number_of_elements="1" default_values="0.9">
+        <DoubleRangeDomain name="range" min="0" max="100" />
+        <Documentation>
+          Decay rate c of the stretch and compression oscillations, f(t) = exp(-c t) of
+          section 4.1, in 1/s (0 or more). Acts on the relative velocity along each
+          segment, so a falling or swinging cloth is not slowed down by it.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="Gravity" command="SetGravity"
+        number_of_elements="3" default_values="0 0 -9.81">
+        <DoubleRangeDomain name="range" />
+        <Documentation>
+          Gravitational acceleration in m/s^2. z is up.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="Pinning" command="SetPinning"
+        number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="None" />
+          <Entry value="1" text="Two Top Corners" />
+          <Entry value="2" text="Top Edge" />
+        </EnumerationDomain>
+        <Documentation>
+          Which particles of the hanging cloth are held in place.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Integrator" command="SetIntegrator"
+        number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Explicit Euler" />
+        </EnumerationDomain>
+        <Documentation>
+          Time integrator. Explicit Euler is the paper's eq. 25: velocities from the
+          current forces, then positions from the new velocities (symplectic Euler).
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="Duration" command="SetDuration"
+        number_of_elements="1" default_values="2">
+        <DoubleRangeDomain name="range" min="0.001" max="1000" />
+        <Documentation>
+          Simulated time span offered to the animation, in s (greater than 0).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="OutputInterval" label="Output Interval" command="SetOutputInterval"
+        number_of_elements="1" default_values="0.04">
+        <DoubleRangeDomain name="range" min="0.0001" max="10" />
+        <Documentation>
+          Simulated time between two output time steps, in s (greater than 0 and at most
+          Duration). The adaptive step lands exactly on each output time.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="CFL" command="SetCFL"
+        number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0.01" max="1" />
+        <Documentation>
+          Courant number of the adaptive step, in (0, 1]: no particle moves more than
+          CFL x Spacing per step, and dt x omega_max stays below 2 CFL, omega_max being
+          the highest vibration frequency of the current configuration.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="MinTimeStep" label="Min Time Step" command="SetMinTimeStep"
+        number_of_elements="1" default_values="1e-08">
+        <DoubleRangeDomain name="range" min="1e-12" max="0.01" />
+        <Documentation>
+          Smallest allowed time step, in s (greater than 0). A configuration that needs a
+          smaller step stops the run with an error instead of crawling.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="MaxTimeStep" label="Max Time Step" command="SetMaxTimeStep"
+        number_of_elements="1" default_values="0.001">
+        <DoubleRangeDomain name="range" min="1e-08" max="0.1" />
+        <Documentation>
+          Largest allowed time step, in s (at least MinTimeStep).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper />
+        <Documentation>Output times advertised to the animation, s.</Documentation>
+      </DoubleVectorProperty>
+
+      <IdTypeVectorProperty name="StepsComputed" command="GetStepsComputed"
+        information_only="1" number_of_elements="1" default_values="0">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>
+          Time steps computed since the source was created, re-simulations included.
+        </Documentation>
+      </IdTypeVectorProperty>
+
+      <PropertyGroup label="Cloth">
+        <Property name="Resolution" />
+        <Property name="Spacing" />
+        <Property name="Pinning" />
+      </PropertyGroup>
+      <PropertyGroup label="Fabric">
+        <Property name="ArealDensity" />
+        <Property name="C0" />
+        <Property name="StretchDamping" />
+      </PropertyGroup>
+      <PropertyGroup label="Environment">
+        <Property name="Gravity" />
+      </PropertyGroup>
+      <PropertyGroup label="Time">
+        <Property name="Integrator" />
+        <Property name="Duration" />
+        <Property name="OutputInterval" />
+        <Property name="CFL" />
+        <Property name="MinTimeStep" />
+        <Property name="MaxTimeStep" />
+      </PropertyGroup>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,320 @@
+// vtkClothSimulation: the ParaView-facing time-aware source. It converts
+// properties into ClothCore parameters, keeps the simulation between requests
+// (advancing forward, rebuilding on a step back in time or a property change), and
+// converts the state into a vtkPolyData.
+#include "vtkClothSimulation.h"
+
+#include "HangingScene.h"
+#include "Simulation.h"
+
+#include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+struct vtkClothSimulation::vtkInternals
+{
+  std::unique_ptr<cloth::Simulation> Simulation;
+  vtkTimeStamp BuildTime; // when Simulation was built from the properties
+};
+
+vtkStandardNewMacro(vtkClothSimulation);
+
+namespace
+{
+
+void addScalar(vtkFieldData* fd, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfTuples(1);
+  a->SetValue(0, value);
+  fd->AddArray(a);
+}
+
+vtkSmartPointer<vtkDoubleArray> vectorArray(
+  const char* name, const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& z)
+{
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(3);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(x.size()));
+  for (std::size_t p = 0; p < x.size(); ++p)
+  {
+    const double v[3] = { x[p], y[p], z[p] };
+    a->SetTypedTuple(static_cast<vtkIdType>(p), v);
+  }
+  return a;
+}
+
+/// The cloth as a quad mesh with its per-particle and global results.
+void fillOutput(const cloth::Simulation& sim, vtkPolyData* output)
+{
+  const cloth::ClothState& s = sim.state();
+  const cloth::ForceField& f = sim.forces();
+  const cloth::ForceSummary& summary = sim.summary();
+  const vtkIdType n = static_cast<vtkIdType>(s.size());
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  for (vtkIdType p = 0; p < n; ++p)
+  {
+    points->SetPoint(p, s.x[p], s.y[p], s.z[p]);
+  }
+
+  const int nx = s.grid.nx;
+  const int ny = s.grid.ny;
+  vtkNew<vtkCellArray> quads;
+  quads->AllocateExact((nx - 1) * (ny - 1), 4 * (nx - 1) * (ny - 1));
+  for (int i = 0; i + 1 < ny; ++i)
+  {
+    for (int j = 0; j + 1 < nx; ++j)
+    {
+      const vtkIdType quad[4] = { static_cast<vtkIdType>(s.grid.index(i, j)),
+        static_cast<vtkIdType>(s.grid.index(i, j + 1)),
+        static_cast<vtkIdType>(s.grid.index(i + 1, j + 1)),
+        static_cast<vtkIdType>(s.grid.index(i + 1, j)) };
+      quads->InsertNextCell(4, quad);
+    }
+  }
+  output->SetPoints(points);
+  output->SetPolys(quads);
+
+  vtkPointData* pd = output->GetPointData();
+  pd->AddArray(vectorArray("Velocity", s.vx, s.vy, s.vz));
+  pd->AddArray(vectorArray("Force", f.fx, f.fy, f.fz));
+  vtkNew<vtkDoubleArray> strain;
+  strain->SetName("Strain");
+  strain->SetNumberOfTuples(n);
+  std::copy(f.strain.begin(), f.strain.end(), strain->GetPointer(0));
+  pd->AddArray(strain);
+  pd->SetActiveScalars("Strain");
+  vtkNew<vtkUnsignedCharArray> pinned;
+  pinned->SetName("Pinned");
+  pinned->SetNumberOfTuples(n);
+  std::copy(s.pinned.begin(), s.pinned.end(), pinned->GetPointer(0));
+  pd->AddArray(pinned);
+
+  vtkFieldData* fd = output->GetFieldData();
+  addScalar(fd, "SimulationTime", s.time);
+  vtkNew<vtkIdTypeArray> steps;
+  steps->SetName("StepCount");
+  steps->SetNumberOfTuples(1);
+  steps->SetValue(0, static_cast<vtkIdType>(s.stepCount));
+  fd->AddArray(steps);
+  addScalar(fd, "TimeStep", s.lastTimeStep);
+  addScalar(fd, "KineticEnergy", summary.kineticEnergy);
+  addScalar(fd, "PotentialEnergy", summary.gravityEnergy + summary.stretchEnergy);
+  addScalar(fd, "StretchEnergy", summary.stretchEnergy);
+  addScalar(fd, "GravityEnergy", summary.gravityEnergy);
+  addScalar(fd, "MaxStrain", summary.strainMax);
+}
+
+} // namespace
+
+vtkClothSimulation::vtkClothSimulation()
+  : Resolution{ 65, 65 }
+  , Spacing(1.0 / 64.0)
+  , ArealDensity(0.2)
+  , C0(1000.0)
+  , StretchDamping(0.9)
+  , Gravity{ 0.0, 0.0, -9.81 }
+  , Pinning(PIN_TOP_CORNERS)
+  , Integrator(EXPLICIT_EULER)
+  , Duration(2.0)
+  , OutputInterval(0.04)
+  , CFL(0.5)
+  , MinTimeStep(1e-8)
+  , MaxTimeStep(1e-3)
+  , StepsComputed(0)
+  , Internals(new vtkInternals)
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+vtkClothSimulation::~vtkClothSimulation()
+{
+  delete this->Internals;
+}
+
+double vtkClothSimulation::GetCachedTime() const
+{
+  return this->Internals->Simulation ? this->Internals->Simulation->state().time : 0.0;
+}
+
+bool vtkClothSimulation::CheckTimeProperties()
+{
+  try
+  {
+    cloth::requirePositive("Duration", this->Duration);
+    cloth::requirePositive("OutputInterval", this->OutputInterval);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return false;
+  }
+  if (this->OutputInterval > this->Duration)
+  {
+    vtkErrorMacro(<< "OutputInterval (" << this->OutputInterval
+                  << " s) must not exceed Duration (" << this->Duration << " s)");
+    return false;
+  }
+  if (this->Duration / this->OutputInterval > 1e6)
+  {
+    vtkErrorMacro(<< "Duration / OutputInterval = " << this->Duration / this->OutputInterval
+                  << " output steps; at most 1e6 are supported");
+    return false;
+  }
+  return true;
+}
+
+int vtkClothSimulation::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  if (!this->CheckTimeProperties())
+  {
+    return 0;
+  }
+  // Output times k * OutputInterval, and Duration itself when it is not a multiple
+  // (the relative slack keeps round-off from adding a near-duplicate last time).
+  std::vector<double> times;
+  const long long count =
+    static_cast<long long>(std::floor(this->Duration / this->OutputInterval * (1.0 + 1e-12)));
+  for (long long k = 0; k <= count; ++k)
+  {
+    times.push_back(std::min(this->Duration, k * this->OutputInterval));
+  }
+  if (times.back() < this->Duration * (1.0 - 1e-12))
+  {
+    times.push_back(this->Duration);
+  }
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(),
+    static_cast<int>(times.size()));
+  // TIME_RANGE must accompany TIME_STEPS or the pipeline never re-executes.
+  const double range[2] = { 0.0, this->Duration };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  return 1;
+}
+
+int vtkClothSimulation::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkPolyData* output = vtkPolyData::GetData(outInfo);
+  if (!this->CheckTimeProperties())
+  {
+    return 0;
+  }
+  double time = 0.0;
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    time = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  }
+  if (!std::isfinite(time))
+  {
+    vtkErrorMacro(<< "requested time is not a finite number");
+    return 0;
+  }
+  time = std::max(0.0, std::min(time, this->Duration));
+
+  vtkInternals& internals = *this->Internals;
+  const bool stale = !internals.Simulation || this->GetMTime() > internals.BuildTime;
+  if (stale || time < internals.Simulation->state().time)
+  {
+    if (this->Integrator != EXPLICIT_EULER)
+    {
+      vtkErrorMacro(<< "Integrator " << this->Integrator
+                    << " is not available: 0 (Explicit Euler) is the only integrator so far");
+      return 0;
+    }
+    cloth::SceneParameters scene;
+    scene.nx = this->Resolution[0];
+    scene.ny = this->Resolution[1];
+    scene.spacing = this->Spacing;
+    scene.pinning = static_cast<cloth::Pinning>(this->Pinning);
+    cloth::ModelParameters model;
+    model.arealDensity = this->ArealDensity;
+    model.c0 = this->C0;
+    model.stretchDamping = this->StretchDamping;
+    model.gravity = cloth::Vec3{ this->Gravity[0], this->Gravity[1], this->Gravity[2] };
+    cloth::StepControl control;
+    control.cfl = this->CFL;
+    control.minStep = this->MinTimeStep;
+    control.maxStep = this->MaxTimeStep;
+    try
+    {
+      // Built aside and swapped in only when valid: a bad value leaves the cached
+      // simulation as it was.
+      auto rebuilt = std::make_unique<cloth::Simulation>(scene, model, control);
+      internals.Simulation = std::move(rebuilt);
+      internals.BuildTime.Modified();
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro(<< e.what());
+      return 0;
+    }
+  }
+
+  cloth::Simulation& sim = *internals.Simulation;
+  const long long stepsBefore = sim.state().stepCount;
+  try
+  {
+    sim.advanceTo(time, [this](double fraction) {
+      this->UpdateProgress(fraction);
+      return !this->GetAbortExecute();
+    });
+  }
+  catch (const std::exception& e)
+  {
+    this->StepsComputed += sim.state().stepCount - stepsBefore;
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  this->StepsComputed += sim.state().stepCount - stepsBefore;
+
+  fillOutput(sim, output);
+  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), sim.state().time);
+  return 1;
+}
+
+void vtkClothSimulation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Resolution: " << this->Resolution[0] << " " << this->Resolution[1] << "\n";
+  os << indent << "Spacing: " << this->Spacing << " m\n";
+  os << indent << "ArealDensity: " << this->ArealDensity << " kg/m^2\n";
+  os << indent << "C0: " << this->C0 << " J\n";
+  os << indent << "StretchDamping: " << this->StretchDamping << " 1/s\n";
+  os << indent << "Gravity: " << this->Gravity[0] << " " << this->Gravity[1] << " "
+     << this->Gravity[2] << " m/s^2\n";
+  os << indent << "Pinning: " << this->Pinning << "\n";
+  os << indent << "Integrator: " << this->Integrator << "\n";
+  os << indent << "Duration: " << this->Duration << " s\n";
+  os << indent << "OutputInterval: " << this->OutputInterval << " s\n";
+  os << indent << "CFL: " << this->CFL << "\n";
+  os << indent << "MinTimeStep: " << this->MinTimeStep << " s\n";
+  os << indent << "MaxTimeStep: " << this->MaxTimeStep << " s\n";
+  os << indent << "StepsComputed: " << this->StepsComputed << "\n";
+  os << indent << "CachedTime: " << this->GetCachedTime() << " s\n";
+}

@@ -1,0 +1,166 @@
+/**
+ * @class   vtkClothSimulation
+ * @brief   time-aware source that simulates a particle cloth (ClothCore).
+ *
+ * The source advertises TIME_STEPS 0, OutputInterval, 2 OutputInterval, ...,
+ * Duration and TIME_RANGE [0, Duration]. A request for time t advances the cached
+ * simulation from its current time to t; a request for an earlier time, or any
+ * property change, rebuilds the scene at t = 0 first. A repeated request for the
+ * same time does not step.
+ *
+ * Output: the cloth as a quad mesh (one point per particle) with point arrays
+ * Velocity (m/s), Force (N), Strain (largest (r - sigma)/sigma of the particle's
+ * segments) and Pinned, and field data SimulationTime (s), StepCount (steps since
+ * t = 0), TimeStep (last dt, s), KineticEnergy, PotentialEnergy (gravity +
+ * stretch), StretchEnergy and GravityEnergy (J).
+ *
+ * Parameter values are checked when the pipeline executes, not in the setters:
+ * a NaN, negative or out-of-range value gives an error naming the property and an
+ * empty output, and the cached simulation is left as it was.
+ */
+#ifndef vtkClothSimulation_h
+#define vtkClothSimulation_h
+
+#include "vtkClothSimulationModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class VTKCLOTHSIMULATION_EXPORT vtkClothSimulation : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkClothSimulation* New();
+  vtkTypeMacro(vtkClothSimulation, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Pinning choices (values of the Pinning property).
+  enum PinningMode
+  {
+    PIN_NONE = 0,
+    PIN_TOP_CORNERS = 1,
+    PIN_TOP_EDGE = 2
+  };
+
+  /// Integrator choices (values of the Integrator property).
+  enum IntegratorType
+  {
+    EXPLICIT_EULER = 0
+  };
+
+  ///@{
+  /// Particles along the weft (x) and the warp (z); each >= 2. Default 65 x 65.
+  vtkSetVector2Macro(Resolution, int);
+  vtkGetVector2Macro(Resolution, int);
+  ///@}
+
+  ///@{
+  /// Rest distance sigma between neighbouring particles, m (> 0). Default 1/64 m,
+  /// so the default cloth is 1 m x 1 m.
+  vtkSetMacro(Spacing, double);
+  vtkGetMacro(Spacing, double);
+  ///@}
+
+  ///@{
+  /// Areal density (fabric weight), kg/m^2 (> 0). Default 0.2 (200 g/m^2).
+  vtkSetMacro(ArealDensity, double);
+  vtkGetMacro(ArealDensity, double);
+  ///@}
+
+  ///@{
+  /// C0, energy scale of one yarn segment of the stretch/compression wells
+  /// (eq. 6, 7), J (> 0). Default 1000.
+  vtkSetMacro(C0, double);
+  vtkGetMacro(C0, double);
+  ///@}
+
+  ///@{
+  /// Decay rate of stretch oscillations (section 4.1, f(t) = exp(-rate t)), 1/s
+  /// (>= 0). Default 0.9.
+  vtkSetMacro(StretchDamping, double);
+  vtkGetMacro(StretchDamping, double);
+  ///@}
+
+  ///@{
+  /// Gravitational acceleration, m/s^2. Default (0, 0, -9.81): z is up.
+  vtkSetVector3Macro(Gravity, double);
+  vtkGetVector3Macro(Gravity, double);
+  ///@}
+
+  ///@{
+  /// Which particles are held: PIN_NONE, PIN_TOP_CORNERS (default), PIN_TOP_EDGE.
+  vtkSetMacro(Pinning, int);
+  vtkGetMacro(Pinning, int);
+  ///@}
+
+  ///@{
+  /// Time integrator; EXPLICIT_EULER (the paper's eq. 25) is the only one so far.
+  vtkSetMacro(Integrator, int);
+  vtkGetMacro(Integrator, int);
+  ///@}
+
+  ///@{
+  /// Simulated time span advertised to the animation, s (> 0). Default 2.
+  vtkSetMacro(Duration, double);
+  vtkGetMacro(Duration, double);
+  ///@}
+
+  ///@{
+  /// Time between advertised output steps, s (> 0, <= Duration). Default 0.04.
+  vtkSetMacro(OutputInterval, double);
+  vtkGetMacro(OutputInterval, double);
+  ///@}
+
+  ///@{
+  /// Courant number of the adaptive step, in (0, 1]. Default 0.5.
+  vtkSetMacro(CFL, double);
+  vtkGetMacro(CFL, double);
+  ///@}
+
+  ///@{
+  /// Bounds of the adaptive time step, s (0 < MinTimeStep <= MaxTimeStep).
+  /// Defaults 1e-8 and 1e-3. A configuration needing a step below MinTimeStep
+  /// stops the run with an error.
+  vtkSetMacro(MinTimeStep, double);
+  vtkGetMacro(MinTimeStep, double);
+  vtkSetMacro(MaxTimeStep, double);
+  vtkGetMacro(MaxTimeStep, double);
+  ///@}
+
+  /// Steps computed since this object was created, re-simulations included: the
+  /// evidence that forward requests are incremental (information only).
+  vtkGetMacro(StepsComputed, vtkIdType);
+
+  /// Time the cached simulation has reached, s (information only).
+  double GetCachedTime() const;
+
+protected:
+  vtkClothSimulation();
+  ~vtkClothSimulation() override;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Resolution[2];
+  double Spacing;
+  double ArealDensity;
+  double C0;
+  double StretchDamping;
+  double Gravity[3];
+  int Pinning;
+  int Integrator;
+  double Duration;
+  double OutputInterval;
+  double CFL;
+  double MinTimeStep;
+  double MaxTimeStep;
+  vtkIdType StepsComputed;
+
+private:
+  vtkClothSimulation(const vtkClothSimulation&) = delete;
+  void operator=(const vtkClothSimulation&) = delete;
+
+  bool CheckTimeProperties();
+
+  struct vtkInternals;
+  vtkInternals* Internals;
+};
+
+#endif

@@ -1,0 +1,11 @@
+# GoogleTest unit tests of ClothCore (no VTK).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_executable(ClothCoreTests
+  TestAdaptiveTimeStep.cxx
+  TestClothGrid.cxx
+  TestHangingCloth.cxx
+  TestParameters.cxx
+  TestStretchForce.cxx)
+target_link_libraries(ClothCoreTests PRIVATE ClothCore GTest::gtest_main OpenMP::OpenMP_CXX)
+gtest_discover_tests(ClothCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,46 @@
+// Particle grid and masses of section 3.4.
+#include "ClothGrid.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+using namespace cloth;
+
+TEST(ClothGrid, MassesSumToArealDensityTimesArea)
+{
+  for (auto [nx, ny] : { std::pair{ 2, 2 }, std::pair{ 3, 7 }, std::pair{ 65, 65 }, std::pair{ 40, 9 } })
+  {
+    const ClothGrid g{ nx, ny, 0.013 };
+    const double w = 0.185; // kg/m^2
+    const std::vector<double> m = particleMasses(g, w);
+    const double total = std::accumulate(m.begin(), m.end(), 0.0);
+    EXPECT_NEAR(total, w * (nx - 1) * 0.013 * (ny - 1) * 0.013, 1e-14) << nx << " x " << ny;
+  }
+}
+
+TEST(ClothGrid, InnerEdgeAndCornerAreas)
+{
+  const ClothGrid g{ 5, 4, 0.02 };
+  const double w = 0.3;
+  const std::vector<double> m = particleMasses(g, w);
+  const double inner = w * 0.02 * 0.02;
+  EXPECT_DOUBLE_EQ(m[g.index(1, 2)], inner);
+  EXPECT_DOUBLE_EQ(m[g.index(0, 2)], inner / 2);     // bottom edge
+  EXPECT_DOUBLE_EQ(m[g.index(2, 4)], inner / 2);     // east edge
+  EXPECT_DOUBLE_EQ(m[g.index(3, 0)], inner / 4);     // corner
+  EXPECT_DOUBLE_EQ(m[g.index(0, 4)], inner / 4);     // corner
+}
+
+TEST(ClothGrid, RejectsDegenerateGrids)
+{
+  EXPECT_THROW(validateGrid(ClothGrid{ 1, 1, 0.01 }), std::invalid_argument);
+  EXPECT_THROW(validateGrid(ClothGrid{ 1, 10, 0.01 }), std::invalid_argument);
+  EXPECT_THROW(validateGrid(ClothGrid{ 10, 0, 0.01 }), std::invalid_argument);
+  EXPECT_THROW(validateGrid(ClothGrid{ 10, 10, 0.0 }), std::invalid_argument);
+  EXPECT_THROW(validateGrid(ClothGrid{ 10, 10, -0.01 }), std::invalid_argument);
+  EXPECT_THROW(validateGrid(ClothGrid{ 10, 10, std::nan("") }), std::invalid_argument);
+  EXPECT_NO_THROW(validateGrid(ClothGrid{ 2, 2, 0.01 }));
+}

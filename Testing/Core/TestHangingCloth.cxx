@@ -1,0 +1,185 @@
+// The hanging-cloth scene end to end: pins, the 1 s acceptance state of the
+// default 65 x 65 cloth, free fall against the analytic solution, energy
+// behaviour, thread-count independence and roll-back on divergence.
+#include "HangingScene.h"
+#include "Simulation.h"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace cloth;
+
+namespace
+{
+SceneParameters scene(int n, double spacing, Pinning pinning = Pinning::TopCorners)
+{
+  SceneParameters s;
+  s.nx = n;
+  s.ny = n;
+  s.spacing = spacing;
+  s.pinning = pinning;
+  return s;
+}
+} // namespace
+
+TEST(HangingCloth, PinnedParticlesNeverMove)
+{
+  for (Pinning pinning : { Pinning::TopCorners, Pinning::TopEdge })
+  {
+    Simulation sim(scene(17, 1.0 / 16, pinning), ModelParameters{}, StepControl{});
+    const ClothState initial = sim.state();
+    int pinnedCount = 0;
+    for (double t : { 0.05, 0.1, 0.2, 0.3 })
+    {
+      sim.advanceTo(t);
+      const ClothState& s = sim.state();
+      for (std::size_t p = 0; p < s.size(); ++p)
+      {
+        if (s.pinned[p])
+        {
+          ASSERT_EQ(s.x[p], initial.x[p]);
+          ASSERT_EQ(s.y[p], initial.y[p]);
+          ASSERT_EQ(s.z[p], initial.z[p]);
+          ASSERT_EQ(s.vz[p], 0.0);
+          pinnedCount += t == 0.3;
+        }
+      }
+    }
+    EXPECT_EQ(pinnedCount, pinning == Pinning::TopEdge ? 17 : 2);
+    // ... while the rest of the cloth sagged: its centre of mass went down.
+    auto centreZ = [](const ClothState& c) {
+      double mz = 0.0, m = 0.0;
+      for (std::size_t p = 0; p < c.size(); ++p)
+      {
+        mz += c.mass[p] * c.z[p];
+        m += c.mass[p];
+      }
+      return mz / m;
+    };
+    EXPECT_LT(centreZ(sim.state()), centreZ(initial) - 1e-3);
+  }
+}
+
+TEST(HangingCloth, DefaultClothAfterOneSecond)
+{
+  // The acceptance state: 65 x 65, 1 m x 1 m, default C0, t = 1 s.
+  const SceneParameters sc; // defaults
+  ASSERT_EQ(sc.nx, 65);
+  Simulation sim(sc, ModelParameters{}, StepControl{});
+  const ClothState initial = sim.state();
+  sim.advanceTo(1.0);
+  const ClothState& s = sim.state();
+  ASSERT_EQ(s.time, 1.0);
+  const double pinZ = initial.z[s.grid.index(sc.ny - 1, 0)];
+  double lowest = pinZ;
+  for (std::size_t p = 0; p < s.size(); ++p)
+  {
+    ASSERT_TRUE(std::isfinite(s.x[p]) && std::isfinite(s.y[p]) && std::isfinite(s.z[p]));
+    if (s.pinned[p])
+    {
+      ASSERT_EQ(s.x[p], initial.x[p]);
+      ASSERT_EQ(s.z[p], initial.z[p]);
+    }
+    else
+    {
+      ASSERT_LT(s.z[p], pinZ) << "particle " << p << " is above the pins";
+    }
+    lowest = std::min(lowest, s.z[p]);
+  }
+  EXPECT_LT(lowest, initial.z[0]); // it has sagged below its initial bottom edge
+  EXPECT_LT(sim.summary().strainMax, 0.10);
+  EXPECT_GT(sim.summary().strainMax, 0.0);
+}
+
+TEST(HangingCloth, FreeFallMatchesSymplecticEulerAnalytically)
+{
+  // Unpinned, no strain: every particle falls with g. Symplectic Euler with steps
+  // h_k gives z = z0 - g sum_k h_k t_k (t_k the time after step k), which is
+  // z0 - g t^2/2 - g h t / 2 for equal steps: within g h t / 2 of the exact fall.
+  ModelParameters model;
+  StepControl control;
+  control.maxStep = 1e-3;
+  Simulation sim(scene(9, 0.05, Pinning::None), model, control);
+  const double z0 = sim.state().z[40];
+  const double t = 0.5;
+  sim.advanceTo(t);
+  const double g = -model.gravity.z;
+  const double exact = z0 - 0.5 * g * t * t;
+  EXPECT_NEAR(sim.state().z[40], exact, 0.5 * g * control.maxStep * t * 1.0001);
+  EXPECT_LT(sim.state().z[40], exact); // the first-order error has a known sign
+  EXPECT_NEAR(sim.state().vz[40], -g * t, 1e-9);
+  EXPECT_NEAR(sim.summary().strainMax, 0.0, 1e-9);
+}
+
+TEST(HangingCloth, EnergyIsConservedWithoutDampingAndDecaysWithIt)
+{
+  ModelParameters model;
+  model.stretchDamping = 0.0;
+  StepControl control;
+  control.cfl = 0.1;
+  auto totalEnergy = [](const Simulation& sim) {
+    const ForceSummary& s = sim.summary();
+    return s.kineticEnergy + s.gravityEnergy + s.stretchEnergy;
+  };
+  Simulation sim(scene(17, 1.0 / 16), model, control);
+  const double e0 = totalEnergy(sim);
+  double maxKinetic = 0.0, maxDrift = 0.0;
+  for (int frame = 1; frame <= 30; ++frame)
+  {
+    sim.advanceTo(0.01 * frame);
+    maxKinetic = std::max(maxKinetic, sim.summary().kineticEnergy);
+    maxDrift = std::max(maxDrift, std::abs(totalEnergy(sim) - e0));
+  }
+  ASSERT_GT(maxKinetic, 1e-3); // the cloth really moved (J)
+  EXPECT_LT(maxDrift, 0.02 * maxKinetic);
+
+  // With strong damping the same cloth ends with less energy than it started.
+  model.stretchDamping = 20.0;
+  Simulation damped(scene(17, 1.0 / 16), model, control);
+  damped.advanceTo(0.3);
+  EXPECT_LT(totalEnergy(damped), e0 - 0.1 * maxKinetic);
+}
+
+TEST(HangingCloth, ResultDoesNotDependOnThreadCount)
+{
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    Simulation sim(scene(33, 1.0 / 32), ModelParameters{}, StepControl{});
+    sim.advanceTo(0.15);
+    return sim.state();
+  };
+  const int saved = omp_get_max_threads();
+  const ClothState one = run(1);
+  const ClothState two = run(2);
+  omp_set_num_threads(saved);
+  ASSERT_EQ(one.stepCount, two.stepCount);
+  EXPECT_EQ(one.x, two.x); // bit for bit
+  EXPECT_EQ(one.z, two.z);
+  EXPECT_EQ(one.vz, two.vz);
+}
+
+TEST(HangingCloth, DivergenceIsReportedAndRolledBack)
+{
+  // A feather-light C0 under 100 g: the segments stretch past 100 %.
+  ModelParameters model;
+  model.c0 = 1e-3;
+  model.gravity = Vec3{ 0.0, 0.0, -1000.0 };
+  Simulation sim(scene(9, 0.05), model, StepControl{});
+  sim.advanceTo(0.001);
+  const ClothState before = sim.state();
+  try
+  {
+    sim.advanceTo(2.0);
+    FAIL() << "expected SimulationError";
+  }
+  catch (const SimulationError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("diverged"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(sim.state().time, before.time);
+  EXPECT_EQ(sim.state().stepCount, before.stepCount);
+  EXPECT_EQ(sim.state().z, before.z);
+}

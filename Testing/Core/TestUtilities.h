@@ -1,0 +1,47 @@
+// Shared fixtures for the Core tests: small free sheets with reproducible random
+// perturbations, and model parameters with the external forces switched off.
+#pragma once
+
+#include "ClothState.h"
+#include "HangingScene.h"
+#include "SimulationParameters.h"
+
+#include <random>
+
+namespace cloth
+{
+namespace fixtures
+{
+
+/// A free (unpinned) nx x ny sheet of spacing sigma, every coordinate moved by a
+/// uniform random amount of up to `amplitude` sigma, at rest.
+inline ClothState perturbedSheet(int nx, int ny, double sigma, double amplitude, unsigned seed)
+{
+  SceneParameters scene;
+  scene.nx = nx;
+  scene.ny = ny;
+  scene.spacing = sigma;
+  scene.pinning = Pinning::None;
+  ClothState s = makeHangingCloth(scene, ModelParameters{});
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> d(-amplitude * sigma, amplitude * sigma);
+  for (std::size_t p = 0; p < s.size(); ++p)
+  {
+    s.x[p] += d(rng);
+    s.y[p] += d(rng);
+    s.z[p] += d(rng);
+  }
+  return s;
+}
+
+/// Only internal forces: no gravity.
+inline ModelParameters internalOnly(double c0)
+{
+  ModelParameters model;
+  model.c0 = c0;
+  model.gravity = Vec3{ 0.0, 0.0, 0.0 };
+  return model;
+}
+
+} // namespace fixtures
+} // namespace cloth
