@@ -31,6 +31,14 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
 # Only the components actually used: a bare find_package(ParaView) asks for every
 # VTK third-party package (FFMPEG, GDAL, ...) and fails on Debian.
 find_package(ParaView 5.11 REQUIRED COMPONENTS VTKExtensionsIOCore)
+if (BUILD_TESTING)
+  # The rendering test's modules: their own dependencies (X11, GLEW, ...) are
+  # found only when asked for by name, and must be found in this directory, where
+  # ParaView's imported VTK targets live.
+  find_package(VTK REQUIRED
+    COMPONENTS RenderingOpenGL2 InteractionStyle TestingRendering
+    HINTS "${ParaView_DIR}/vtk")
+endif ()
 
 # paraview_plugin_build() add_subdirectory()s the folder holding paraview.plugin,
 # so that folder cannot be the project root (its binary folder is taken): the

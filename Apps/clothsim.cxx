@@ -83,7 +83,14 @@ double parseNumber(const std::string& option, const std::string& text)
 
 int parseInteger(const std::string& option, const std::string& text)
 {
-  const double value = parseNumber(option, text);
+  double value = 0.5;
+  try
+  {
+    value = parseNumber(option, text);
+  }
+  catch (const UsageError&)
+  {
+  }
   if (value != std::floor(value) || std::abs(value) > std::numeric_limits<int>::max())
   {
     throw UsageError(option + " expects an integer, got '" + text + "'");
@@ -273,12 +280,29 @@ struct ProgressReporter
   vtkClothSimulation* source = nullptr;
 };
 
-void onSourceEvent(vtkObject*, unsigned long event, void* clientData, void*)
+void onSourceEvent(vtkObject*, unsigned long event, void* clientData, void* callData)
 {
   auto* r = static_cast<ProgressReporter*>(clientData);
   if (event == vtkCommand::ErrorEvent)
   {
+    // An observed error is not printed by VTK: print the message itself, which
+    // names the property or the failure, without VTK's source-line preamble.
     r->failed = true;
+    std::string message = callData ? static_cast<const char*>(callData) : "unknown error";
+    const std::size_t colon = message.find("): ");
+    if (colon != std::string::npos)
+    {
+      message = message.substr(colon + 3);
+    }
+    while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
+    {
+      message.pop_back();
+    }
+    std::cerr << "clothsim: error: " << message << "\n";
+    return;
+  }
+  if (r->failed)
+  {
     return;
   }
   vtkPolyData* out = r->source->GetOutput();

@@ -9,6 +9,8 @@ packages=(
   libeigen3-dev libgtest-dev libbenchmark-dev
   qtbase5-dev qttools5-dev libqt5svg5-dev qtxmlpatterns5-dev-tools
   libopenmpi-dev libhdf5-openmpi-dev libnetcdf-dev
+  python3-dev libutfcpp-dev liblz4-dev libdouble-conversion-dev
+  libglew-dev libtiff-dev libx11-dev libxt-dev
   xvfb xauth
 )
 

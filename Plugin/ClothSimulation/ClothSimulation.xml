@@ -147,6 +147,11 @@
         </Documentation>
       </IdTypeVectorProperty>
 
+      <Hints>
+        <!-- Sources > Cloth > Cloth Simulation (and Sources > Alphabetical). -->
+        <ShowInMenu category="Cloth" />
+      </Hints>
+
       <PropertyGroup label="Cloth">
         <Property name="Resolution" />
         <Property name="Spacing" />

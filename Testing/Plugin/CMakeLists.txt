@@ -1,1 +1,23 @@
+# Tests of the VTK layer through the VTK pipeline and test harness. Rendering
+# tests need an X display: ctest is run under xvfb-run -a (see README).
+add_executable(TestClothSimulationPipeline TestClothSimulationPipeline.cxx)
+target_link_libraries(TestClothSimulationPipeline PRIVATE ClothSimulation::vtkClothSimulation)
+add_test(NAME Plugin.ClothSimulationPipeline COMMAND TestClothSimulationPipeline)
 
+add_executable(TestClothSimulationImage TestClothSimulationImage.cxx)
+target_link_libraries(TestClothSimulationImage PRIVATE
+  ClothSimulation::vtkClothSimulation
+  VTK::RenderingCore
+  VTK::RenderingOpenGL2
+  VTK::InteractionStyle
+  VTK::TestingRendering)
+vtk_module_autoinit(TARGETS TestClothSimulationImage
+  MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+# Floating-point exceptions are off: Mesa's GL trips them (DESIGN.md section 4).
+target_compile_definitions(TestClothSimulationImage PRIVATE DISABLE_FLOATING_POINT_EXCEPTIONS)
+add_test(NAME Plugin.ClothSimulationImage
+  COMMAND TestClothSimulationImage
+    -D "${CMAKE_SOURCE_DIR}/Testing/Data"
+    -T "${CMAKE_BINARY_DIR}/Testing/Temporary"
+    -V "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/TestClothSimulationImage.png")
+set_tests_properties(Plugin.ClothSimulationImage PROPERTIES LABELS "rendering")

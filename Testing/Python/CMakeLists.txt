@@ -1,1 +1,38 @@
+# pvpython tests: the plugin as a ParaView user scripts it. Run under xvfb-run -a
+# (the play test renders).
+find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
+foreach (test IN ITEMS TestClothPlay TestClothBadInput)
+  add_test(NAME Python.${test}
+    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py" "${CLOTH_PLUGIN_LIBRARY}")
+  set_tests_properties(Python.${test} PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}")
+endforeach ()
 
+# The main job's output, small: clothsim writes a series, pvpython reads it back.
+set(series_dir "${CMAKE_BINARY_DIR}/Testing/Temporary/clothsim")
+add_test(NAME Apps.ClothsimWritesSeries
+  COMMAND "${CMAKE_COMMAND}"
+    -DCOMMAND=$<TARGET_FILE:clothsim>
+    "-DARGS=--resolution;17;17;--spacing;0.0625;--duration;0.2;--output-interval;0.05;--quiet;--output;${series_dir}/hanging.pvd"
+    -DSTDOUT=${series_dir}/summary.json
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunToFile.cmake")
+set_tests_properties(Apps.ClothsimWritesSeries PROPERTIES FIXTURES_SETUP clothsim_series)
+add_test(NAME Python.TestClothsimOutput
+  COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestClothsimOutput.py"
+    "${series_dir}/hanging.pvd" "${series_dir}/summary.json")
+set_tests_properties(Python.TestClothsimOutput PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
+  FIXTURES_REQUIRED clothsim_series)
+
+# clothsim's command line: its JSON line, and clear errors for bad options.
+add_test(NAME Apps.ClothsimJson
+  COMMAND clothsim --resolution 17 17 --spacing 0.0625 --duration 0.1 --no-output --threads 2 --quiet)
+set_tests_properties(Apps.ClothsimJson PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"particles\": 289, \"threads\": 2, \"steps\": [1-9][0-9]*, .*\"simulated_s\": 0.1, \"wall_s\": [0-9.e-]+, \"particle_steps_per_s\": [0-9.e+]+, .*\"max_strain\": [0-9.e-]+, .*\"min_z\": -?[0-9.e-]+")
+add_test(NAME Apps.ClothsimRejectsBadOption COMMAND clothsim --resolution 65 x)
+set_tests_properties(Apps.ClothsimRejectsBadOption PROPERTIES PASS_REGULAR_EXPRESSION
+  "--resolution expects an integer, got 'x'")
+add_test(NAME Apps.ClothsimRejectsBadValue COMMAND clothsim --c0 -5 --no-output --quiet)
+set_tests_properties(Apps.ClothsimRejectsBadValue PROPERTIES PASS_REGULAR_EXPRESSION
+  "C0 must be a finite number > 0 \\(got -5\\).*the simulation failed")

@@ -1,0 +1,55 @@
+// Benchmark (not a test): explicit stepping of the hanging cloth, reported as
+// particle-steps per second and wall seconds per simulated second, for 65^2,
+// 129^2 and 257^2 particles on 1 and 2 threads. Each run starts from the default
+// scene after a settling span (the first steps of a cloth at rest are cheap
+// max-dt steps), then times a fixed simulated span.
+#include "Simulation.h"
+
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+using namespace cloth;
+
+namespace
+{
+
+void HangingClothExplicit(benchmark::State& state)
+{
+  const int n = static_cast<int>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
+  omp_set_num_threads(threads);
+
+  SceneParameters scene;
+  scene.nx = scene.ny = n;
+  scene.spacing = 1.0 / (n - 1); // always the 1 m x 1 m cloth
+  Simulation sim(scene, ModelParameters{}, StepControl{});
+  sim.advanceTo(0.05);
+
+  const double span = 0.002; // simulated seconds per iteration
+  long long steps = 0;
+  double simulated = 0.0;
+  for (auto _ : state)
+  {
+    const long long before = sim.state().stepCount;
+    sim.advanceTo(sim.state().time + span);
+    steps += sim.state().stepCount - before;
+    simulated += span;
+  }
+  const double particles = static_cast<double>(sim.state().size());
+  state.counters["particle_steps_per_s"] =
+    benchmark::Counter(particles * static_cast<double>(steps), benchmark::Counter::kIsRate);
+  state.counters["steps_per_simulated_s"] = static_cast<double>(steps) / simulated;
+  state.counters["particles"] = particles;
+  state.counters["threads"] = threads;
+}
+
+} // namespace
+
+BENCHMARK(HangingClothExplicit)
+  ->ArgNames({ "n", "threads" })
+  ->ArgsProduct({ { 65, 129, 257 }, { 1, 2 } })
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime()
+  ->MinTime(2.0);
+
+BENCHMARK_MAIN();

@@ -1,0 +1,216 @@
+// vtkClothSimulation through the VTK pipeline: UPDATE_TIME_STEP requests advance
+// incrementally, a step back or a property change resets, a repeated request does
+// not step; every bad property value gives an error naming it and no crash.
+#include "vtkClothSimulation.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+int failures = 0;
+
+#define CHECK(condition, message)                                                                  \
+  do                                                                                               \
+  {                                                                                                \
+    if (!(condition))                                                                              \
+    {                                                                                              \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": " << message << " [" #condition "]\n";       \
+      ++failures;                                                                                  \
+    }                                                                                              \
+  } while (false)
+
+double field(vtkClothSimulation* source, const char* name)
+{
+  vtkDataArray* a = source->GetOutput()->GetFieldData()->GetArray(name);
+  return a ? a->GetTuple1(0) : std::numeric_limits<double>::quiet_NaN();
+}
+
+/// Collects the error messages the source emits.
+struct ErrorLog
+{
+  std::vector<std::string> messages;
+  static void Callback(vtkObject*, unsigned long, void* clientData, void* callData)
+  {
+    static_cast<ErrorLog*>(clientData)->messages.emplace_back(static_cast<const char*>(callData));
+  }
+};
+
+vtkSmartPointer<vtkClothSimulation> smallSource()
+{
+  auto source = vtkSmartPointer<vtkClothSimulation>::New();
+  source->SetResolution(17, 17);
+  source->SetSpacing(1.0 / 16);
+  source->SetDuration(0.5);
+  source->SetOutputInterval(0.1);
+  return source;
+}
+
+void testTimeSteps()
+{
+  auto source = smallSource();
+  source->UpdateInformation();
+  vtkInformation* info = source->GetOutputInformation(0);
+  CHECK(info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()) == 6, "0, 0.1, ..., 0.5");
+  const double* range = info->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  CHECK(range && range[0] == 0.0 && range[1] == 0.5, "TIME_RANGE is [0, Duration]");
+
+  // Forward: incremental.
+  source->UpdateTimeStep(0.1);
+  const double steps1 = field(source, "StepCount");
+  CHECK(steps1 > 0, "steps were taken to reach t = 0.1");
+  CHECK(field(source, "SimulationTime") == 0.1, "lands exactly on 0.1");
+  CHECK(source->GetStepsComputed() == steps1, "first request computes StepCount steps");
+  source->UpdateTimeStep(0.2);
+  const double steps2 = field(source, "StepCount");
+  CHECK(steps2 > steps1, "StepCount grows");
+  CHECK(source->GetStepsComputed() == steps2, "t = 0.2 continued from 0.1, not from 0");
+  CHECK(source->GetOutput()->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()) == 0.2,
+    "DATA_TIME_STEP is the simulated time");
+
+  // Repeated request: no steps.
+  source->UpdateTimeStep(0.2);
+  CHECK(source->GetStepsComputed() == steps2, "a repeated request does not re-run");
+
+  // Backwards: reset, then simulate 0 -> 0.1 again, same result as before.
+  source->UpdateTimeStep(0.1);
+  CHECK(field(source, "StepCount") == steps1, "going back re-simulates from 0 to the same state");
+  CHECK(source->GetStepsComputed() == steps2 + steps1, "the reset cost exactly steps1 steps");
+
+  // Property change: reset.
+  const vtkIdType before = source->GetStepsComputed();
+  const double z0 = source->GetOutput()->GetBounds()[4];
+  source->SetC0(4000.0);
+  source->UpdateTimeStep(0.1);
+  CHECK(source->GetStepsComputed() > before, "a property change re-simulates");
+  CHECK(field(source, "SimulationTime") == 0.1, "still at the requested time");
+  CHECK(source->GetOutput()->GetBounds()[4] > z0, "a stiffer cloth hangs less far down");
+}
+
+void testOutput()
+{
+  auto source = smallSource();
+  source->UpdateTimeStep(0.3);
+  vtkPolyData* out = source->GetOutput();
+  CHECK(out->GetNumberOfPoints() == 17 * 17, "one point per particle");
+  CHECK(out->GetNumberOfPolys() == 16 * 16, "one quad per grid cell");
+  for (const char* name : { "Velocity", "Force", "Strain", "Pinned" })
+  {
+    CHECK(out->GetPointData()->GetArray(name) != nullptr, "point array " << name);
+  }
+  for (const char* name : { "SimulationTime", "StepCount", "TimeStep", "KineticEnergy", "PotentialEnergy" })
+  {
+    CHECK(std::isfinite(field(source, name)), "field data " << name);
+  }
+  CHECK(field(source, "KineticEnergy") > 0.0, "the cloth moves");
+  CHECK(std::abs(field(source, "PotentialEnergy") -
+          (field(source, "GravityEnergy") + field(source, "StretchEnergy"))) < 1e-12,
+    "PotentialEnergy = gravity + stretch");
+  vtkDataArray* pinned = out->GetPointData()->GetArray("Pinned");
+  double pinnedCount = 0;
+  for (vtkIdType p = 0; p < pinned->GetNumberOfTuples(); ++p)
+  {
+    pinnedCount += pinned->GetTuple1(p);
+  }
+  CHECK(pinnedCount == 2, "two top corners pinned by default");
+}
+
+void testBadInput()
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  struct Property
+  {
+    const char* name;
+    std::function<void(vtkClothSimulation*, double)> set;
+    bool zeroAllowed;
+  };
+  const std::vector<Property> properties = {
+    { "Spacing", [](vtkClothSimulation* s, double v) { s->SetSpacing(v); }, false },
+    { "ArealDensity", [](vtkClothSimulation* s, double v) { s->SetArealDensity(v); }, false },
+    { "C0", [](vtkClothSimulation* s, double v) { s->SetC0(v); }, false },
+    { "StretchDamping", [](vtkClothSimulation* s, double v) { s->SetStretchDamping(v); }, true },
+    { "Gravity", [](vtkClothSimulation* s, double v) { s->SetGravity(0, std::isnan(v) ? v : INFINITY, 0); }, true },
+    { "Duration", [](vtkClothSimulation* s, double v) { s->SetDuration(v); }, false },
+    { "OutputInterval", [](vtkClothSimulation* s, double v) { s->SetOutputInterval(v); }, false },
+    { "CFL", [](vtkClothSimulation* s, double v) { s->SetCFL(v); }, false },
+    { "MinTimeStep", [](vtkClothSimulation* s, double v) { s->SetMinTimeStep(v); }, false },
+    { "MaxTimeStep", [](vtkClothSimulation* s, double v) { s->SetMaxTimeStep(v); }, false },
+    { "Resolution", [](vtkClothSimulation* s, double v) { s->SetResolution(std::isnan(v) ? 1 : static_cast<int>(v), 1); }, false },
+  };
+  for (const Property& property : properties)
+  {
+    for (double value : { nan, -1.0, 0.0 })
+    {
+      if (value == 0.0 && property.zeroAllowed)
+      {
+        continue;
+      }
+      auto source = smallSource();
+      ErrorLog log;
+      vtkNew<vtkCallbackCommand> callback;
+      callback->SetCallback(ErrorLog::Callback);
+      callback->SetClientData(&log);
+      source->AddObserver(vtkCommand::ErrorEvent, callback);
+      source->UpdateTimeStep(0.1); // a good state first
+      const double goodTime = source->GetCachedTime();
+      property.set(source, value);
+      source->UpdateTimeStep(0.2);
+      bool named = false;
+      for (const std::string& m : log.messages)
+      {
+        named = named || m.find(property.name) != std::string::npos;
+      }
+      CHECK(named, property.name << " = " << value << " gave no error naming it");
+      CHECK(source->GetCachedTime() == goodTime,
+        property.name << " = " << value << ": the last good simulation state was touched");
+    }
+  }
+
+  // A simulation that blows up reports it and keeps the last good state.
+  auto source = smallSource();
+  ErrorLog log;
+  vtkNew<vtkCallbackCommand> callback;
+  callback->SetCallback(ErrorLog::Callback);
+  callback->SetClientData(&log);
+  source->AddObserver(vtkCommand::ErrorEvent, callback);
+  source->SetC0(1e-3);
+  source->SetGravity(0, 0, -1000);
+  source->UpdateTimeStep(0.5);
+  bool diverged = false;
+  for (const std::string& m : log.messages)
+  {
+    diverged = diverged || m.find("diverged") != std::string::npos;
+  }
+  CHECK(diverged, "a blow-up is reported as such");
+  CHECK(source->GetCachedTime() == 0.0, "the cached state is rolled back to the last good time");
+}
+
+} // namespace
+
+int TestClothSimulationPipeline(int, char*[])
+{
+  testTimeSteps();
+  testOutput();
+  testBadInput();
+  std::cout << (failures == 0 ? "all checks passed" : "checks failed: ") << (failures ? std::to_string(failures) : "") << "\n";
+  return failures == 0 ? 0 : 1;
+}
+
+int main(int argc, char* argv[])
+{
+  return TestClothSimulationPipeline(argc, argv);
+}

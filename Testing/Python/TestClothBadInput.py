@@ -1,0 +1,44 @@
+"""pvpython: NaN, negative and zero values of every numeric property, and a 1x1
+grid, each give an error naming the property and an empty output, no crash; the
+source works again once the value is fixed."""
+from paraview import servermanager
+import ClothTestSupport as support
+
+support.load_plugin()  # before the import below, so it brings ClothSimulation along
+from paraview.simple import *  # noqa: E402,F403
+checks = support.Checks()
+
+NAN = float("nan")
+# property -> (good value, bad values); zero is legal for StretchDamping and Gravity.
+cases = {
+    "Spacing": (1.0 / 16, [NAN, -1.0, 0.0]),
+    "ArealDensity": (0.2, [NAN, -1.0, 0.0]),
+    "C0": (1000.0, [NAN, -1.0, 0.0]),
+    "StretchDamping": (0.9, [NAN, -1.0]),
+    "Duration": (0.2, [NAN, -1.0, 0.0]),
+    "OutputInterval": (0.1, [NAN, -1.0, 0.0]),
+    "CFL": (0.5, [NAN, -1.0, 0.0]),
+    "MinTimeStep": (1e-8, [NAN, -1.0, 0.0]),
+    "MaxTimeStep": (1e-3, [NAN, -1.0, 0.0]),
+    "Gravity": ([0.0, 0.0, -9.81], [[0.0, 0.0, NAN], [0.0, float("inf"), 0.0]]),
+    "Resolution": ([17, 17], [[1, 1], [0, 5], [-3, 17]]),
+}
+
+cloth = ClothSimulation(Resolution=[17, 17], Spacing=1.0 / 16, Duration=0.2, OutputInterval=0.1)
+for name, (good, bad_values) in cases.items():
+    for bad in bad_values:
+        with support.CapturedErrors() as errors:
+            cloth.SetPropertyWithName(name, bad)
+            cloth.UpdatePipeline(0.1)
+            points = servermanager.Fetch(cloth).GetNumberOfPoints()
+        checks.check(name in errors.text, "%s = %r: no error naming it (got %r)" % (name, bad, errors.text[:200]))
+        checks.check(points == 0, "%s = %r: output should be empty, has %d points" % (name, bad, points))
+        cloth.SetPropertyWithName(name, good)
+
+# Fixed again: the source simulates normally.
+with support.CapturedErrors() as errors:
+    cloth.UpdatePipeline(0.2)
+    data = servermanager.Fetch(cloth)
+checks.check(errors.text == "", "no error once every value is good (got %r)" % errors.text[:200])
+checks.check(data.GetNumberOfPoints() == 17 * 17, "output restored after fixing the values")
+checks.finish()
