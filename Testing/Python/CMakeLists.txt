@@ -36,3 +36,10 @@ set_tests_properties(Apps.ClothsimRejectsBadOption PROPERTIES PASS_REGULAR_EXPRE
 add_test(NAME Apps.ClothsimRejectsBadValue COMMAND clothsim --c0 -5 --no-output --quiet)
 set_tests_properties(Apps.ClothsimRejectsBadValue PROPERTIES PASS_REGULAR_EXPRESSION
   "C0 must be a finite number > 0 \\(got -5\\).*the simulation failed")
+
+# The shipped example script keeps working (documentation, not physics).
+add_test(NAME Python.ExampleC0Study
+  COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Data/examples/c0_study.py"
+    "${CLOTH_PLUGIN_LIBRARY}" 9)
+set_tests_properties(Python.ExampleC0Study PROPERTIES LABELS "example"
+  PASS_REGULAR_EXPRESSION "250 .*500 .*1000 .*2000 .*4000 +-?[0-9.]+ +[0-9.]+ +[0-9]+")

@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# The whole test suite: install, build, then every ctest test under a virtual X
+# display (the regression image and the pvpython play test render).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh
+build_dir=${BUILD_DIR:-build}
+cd "$build_dir"
+xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure --timeout 900 -j "$(nproc)"
