@@ -40,14 +40,37 @@ double field(vtkClothSimulation* source, const char* name)
   return a ? a->GetTuple1(0) : std::numeric_limits<double>::quiet_NaN();
 }
 
-/// Collects the error messages the source emits.
-struct ErrorLog
+/// Collects the error messages a source emits from the moment it is attached.
+class ErrorLog
 {
-  std::vector<std::string> messages;
+public:
+  explicit ErrorLog(vtkObject* source)
+  {
+    this->Observer->SetCallback(&ErrorLog::Callback);
+    this->Observer->SetClientData(this);
+    source->AddObserver(vtkCommand::ErrorEvent, this->Observer);
+  }
+
+  bool contains(const std::string& text) const
+  {
+    for (const std::string& m : this->Messages)
+    {
+      if (m.find(text) != std::string::npos)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+private:
   static void Callback(vtkObject*, unsigned long, void* clientData, void* callData)
   {
-    static_cast<ErrorLog*>(clientData)->messages.emplace_back(static_cast<const char*>(callData));
+    static_cast<ErrorLog*>(clientData)->Messages.emplace_back(static_cast<const char*>(callData));
   }
+
+  std::vector<std::string> Messages;
+  vtkNew<vtkCallbackCommand> Observer;
 };
 
 vtkSmartPointer<vtkClothSimulation> smallSource()
@@ -160,21 +183,12 @@ void testBadInput()
         continue;
       }
       auto source = smallSource();
-      ErrorLog log;
-      vtkNew<vtkCallbackCommand> callback;
-      callback->SetCallback(ErrorLog::Callback);
-      callback->SetClientData(&log);
-      source->AddObserver(vtkCommand::ErrorEvent, callback);
+      ErrorLog log(source);
       source->UpdateTimeStep(0.1); // a good state first
       const double goodTime = source->GetCachedTime();
       property.set(source, value);
       source->UpdateTimeStep(0.2);
-      bool named = false;
-      for (const std::string& m : log.messages)
-      {
-        named = named || m.find(property.name) != std::string::npos;
-      }
-      CHECK(named, property.name << " = " << value << " gave no error naming it");
+      CHECK(log.contains(property.name), property.name << " = " << value << " gave no error naming it");
       CHECK(source->GetCachedTime() == goodTime,
         property.name << " = " << value << ": the last good simulation state was touched");
     }
@@ -182,20 +196,11 @@ void testBadInput()
 
   // A simulation that blows up reports it and keeps the last good state.
   auto source = smallSource();
-  ErrorLog log;
-  vtkNew<vtkCallbackCommand> callback;
-  callback->SetCallback(ErrorLog::Callback);
-  callback->SetClientData(&log);
-  source->AddObserver(vtkCommand::ErrorEvent, callback);
+  ErrorLog log(source);
   source->SetC0(1e-3);
   source->SetGravity(0, 0, -1000);
   source->UpdateTimeStep(0.5);
-  bool diverged = false;
-  for (const std::string& m : log.messages)
-  {
-    diverged = diverged || m.find("diverged") != std::string::npos;
-  }
-  CHECK(diverged, "a blow-up is reported as such");
+  CHECK(log.contains("diverged"), "a blow-up is reported as such");
   CHECK(source->GetCachedTime() == 0.0, "the cached state is rolled back to the last good time");
 }
 
