@@ -143,6 +143,26 @@ TEST(HangingCloth, EnergyIsConservedWithoutDampingAndDecaysWithIt)
   EXPECT_LT(totalEnergy(damped), e0 - 0.1 * maxKinetic);
 }
 
+TEST(HangingCloth, CoarseSoftClothStaysStableForSeconds)
+{
+  // Coarse grids of soft segments swing hard and stiffen fast: the adaptive step
+  // must keep them bounded (a stiffness bound that only looks at the present
+  // length, or only ahead along the present strain rate, lets these diverge).
+  for (double c0 : { 100.0, 250.0 })
+  {
+    ModelParameters model;
+    model.c0 = c0;
+    Simulation sim(scene(9, 1.0 / 8), model, StepControl{});
+    double peak = 0.0;
+    for (int frame = 1; frame <= 75; ++frame) // 3 s at the default 0.04 s frames
+    {
+      ASSERT_NO_THROW(sim.advanceTo(0.04 * frame)) << "C0 = " << c0;
+      peak = std::max(peak, sim.summary().strainMax);
+    }
+    EXPECT_LT(peak, 0.3) << "C0 = " << c0;
+  }
+}
+
 TEST(HangingCloth, ResultDoesNotDependOnThreadCount)
 {
   auto run = [](int threads) {
