@@ -1,3 +1,4 @@
 add_subdirectory(Core)
 add_subdirectory(Plugin)
 add_subdirectory(Python)
+add_subdirectory(GUI)

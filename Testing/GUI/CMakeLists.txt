@@ -1,0 +1,13 @@
+# The real paraview client, driven by a recorded QtTesting script: the plugin
+# loads, Sources > Cloth > Cloth Simulation exists, its properties are editable,
+# Apply and Play reach the last output time. --dr ignores the user's settings (no
+# welcome dialog). Needs an X display (xvfb-run -a).
+find_program(PARAVIEW_EXECUTABLE paraview REQUIRED)
+add_test(NAME GUI.ClothSimulationPlay
+  COMMAND "${PARAVIEW_EXECUTABLE}" --dr
+    "--plugin-search-paths=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/ClothSimulation"
+    --plugins=ClothSimulation
+    "--test-directory=${CMAKE_BINARY_DIR}/Testing/Temporary"
+    "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/ClothSimulationPlay.xml"
+    --exit)
+set_tests_properties(GUI.ClothSimulationPlay PROPERTIES LABELS "gui" TIMEOUT 300)
