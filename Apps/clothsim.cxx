@@ -41,6 +41,8 @@ Simulates the hanging-cloth scene headless and writes a ParaView .pvd time serie
   --areal-density KG_M2     fabric weight, kg/m^2 (default 0.2)
   --c0 J                    stretch/compression energy scale C0, J (default 1000)
   --stretch-damping RATE    stretch damping rate, 1/s (default 0.9)
+  --c3 KG_M3                air resistance coefficient C3, kg/m^3 (default 0)
+  --wind X Y Z              air velocity, m/s (default 0 0 0)
   --pinning NAME            none | corners | edge (default corners)
   --duration S              simulated time, s (default 2)
   --output-interval S       time between written frames, s (default 0.04)
@@ -157,6 +159,17 @@ Options parse(int argc, char* argv[], vtkClothSimulation* source)
     else if (a == "--stretch-damping")
     {
       source->SetStretchDamping(parseNumber(a, value(a)));
+    }
+    else if (a == "--c3")
+    {
+      source->SetC3(parseNumber(a, value(a)));
+    }
+    else if (a == "--wind")
+    {
+      const double x = parseNumber(a, value(a));
+      const double y = parseNumber(a, value(a));
+      const double z = parseNumber(a, value(a));
+      source->SetWind(x, y, z);
     }
     else if (a == "--pinning")
     {

@@ -24,6 +24,11 @@ double stableTimeStep(const ForceSummary& summary, double spacing, const StepCon
   {
     h = std::min(h, 2.0 * control.cfl / std::sqrt(summary.omegaSquaredMax));
   }
+  if (summary.airDampingRateMax > 0.0)
+  {
+    // An explicit drag step is stable for h * rate < 2.
+    h = std::min(h, 2.0 * control.cfl / summary.airDampingRateMax);
+  }
   return h;
 }
 

@@ -1,5 +1,5 @@
 // Adaptive time step of section 4 (the CFL condition) for the explicit step.
-// Two bounds, both scaled by the Courant number CFL:
+// Three bounds, each scaled by the Courant number CFL:
 //   velocity:  no free particle moves more than CFL * sigma in one step;
 //   stiffness: h * omega_max <= 2 CFL, omega_max the Gershgorin bound of the
 //              stiffest mode; h omega < 2 is the stability limit of the

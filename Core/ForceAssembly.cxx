@@ -2,6 +2,7 @@
 // F = m g for gravity, section 4.1 damping), OpenMP-parallel over rows.
 #include "ForceAssembly.h"
 
+#include "AirResistance.h"
 #include "StretchDamping.h"
 #include "StretchForce.h"
 
@@ -18,6 +19,7 @@ struct RowAccumulator
 {
   double omegaSquaredMax = 0.0;
   double speedMax = 0.0;
+  double airSpeedMax = 0.0;
   double strainMax = -1.0;
   double stretchEnergy = 0.0;
   double gravityEnergy = 0.0;
@@ -54,6 +56,9 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
   const Vec3 gravity = model.gravity;
   const double c0 = model.c0;
   const double damping = model.stretchDamping;
+  const double c3 = model.c3;
+  const Vec3 wind = model.wind;
+  const double inverseDensity = 1.0 / model.arealDensity; // particle area = mass / w
 
   // Per-row partial sums, added in row order afterwards: the energies come out
   // bit-identical whatever the number of threads.
@@ -73,6 +78,7 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
       double omegaSquared = 0.0;
       double strain = -1.0;
 
+      // Returns the unit vector from p to q, which the air term reuses.
       auto segment = [&](std::size_t q) {
         const Vec3 d{ px[q] - pos.x, py[q] - pos.y, pz[q] - pos.z };
         const double r = norm(d);
@@ -92,23 +98,39 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
         const double shorter = stretchResponse(std::max(r - reach, 0.5 * r), sigma, c0).stiffness;
         const double k = std::max({ now.stiffness, longer, shorter, std::abs(now.force) / r });
         omegaSquared += k * (1.0 / mp + 1.0 / std::sqrt(mp * mq));
+        return u;
       };
 
-      if (j + 1 < nx)
+      const std::size_t row = static_cast<std::size_t>(nx);
+      Vec3 east, west, north, south;
+      const bool hasEast = j + 1 < nx, hasWest = j > 0, hasNorth = i + 1 < ny, hasSouth = i > 0;
+      if (hasEast)
       {
-        segment(p + 1); // east
+        east = segment(p + 1);
       }
-      if (j > 0)
+      if (hasWest)
       {
-        segment(p - 1); // west
+        west = segment(p - 1);
       }
-      if (i + 1 < ny)
+      if (hasNorth)
       {
-        segment(p + static_cast<std::size_t>(nx)); // north
+        north = segment(p + row);
       }
-      if (i > 0)
+      if (hasSouth)
       {
-        segment(p - static_cast<std::size_t>(nx)); // south
+        south = segment(p - row);
+      }
+
+      if (c3 > 0.0)
+      {
+        const Vec3 normal = surfaceNormal(hasEast ? &east : nullptr, hasWest ? &west : nullptr,
+          hasNorth ? &north : nullptr, hasSouth ? &south : nullptr);
+        const Vec3 relativeWind = wind - vel;
+        force += airForce(c3, mp * inverseDensity, normal, relativeWind);
+        if (!pinned[p])
+        {
+          acc.airSpeedMax = std::max(acc.airSpeedMax, norm(relativeWind));
+        }
       }
 
       fx[p] = force.x;
@@ -135,6 +157,9 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
   {
     summary.omegaSquaredMax = std::max(summary.omegaSquaredMax, r.omegaSquaredMax);
     summary.speedMax = std::max(summary.speedMax, r.speedMax);
+    // |d(|n.U| U)/dU| <= 2 |U| and area / mass = 1 / w for every particle.
+    summary.airDampingRateMax =
+      std::max(summary.airDampingRateMax, 2.0 * c3 * r.airSpeedMax * inverseDensity);
     summary.strainMax = std::max(summary.strainMax, r.strainMax);
     summary.stretchEnergy += r.stretchEnergy;
     summary.gravityEnergy += r.gravityEnergy;

@@ -1,5 +1,6 @@
 // Assembly of the per-particle force (section 4, "particle_forces"): gravity, the
-// stretch/compression segments of eq. 6, 7, 18 and their damping (section 4.1).
+// stretch/compression segments of eq. 6, 7, 18 and their damping (section 4.1),
+// and air resistance (eq. 21).
 // Assembly gathers: each particle sums the segments to its four neighbours itself,
 // so threads never write the same memory and the result does not depend on the
 // thread count. The same pass measures what the adaptive step needs (stiffness,
@@ -35,6 +36,7 @@ struct ForceSummary
   // within the prediction step.
   double omegaSquaredMax = 0.0;
   double speedMax = 0.0;       // fastest free particle, m/s
+  double airDampingRateMax = 0.0; // largest |dF_air/dv| / m over free particles, 1/s
   double strainMax = 0.0;      // largest segment strain, dimensionless
   double stretchEnergy = 0.0;  // sum of S and R over all segments, J
   double gravityEnergy = 0.0;  // -sum m g.x, J (zero at the origin)

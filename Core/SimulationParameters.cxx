@@ -42,17 +42,23 @@ void validate(const SceneParameters& scene)
   }
 }
 
+void requireFinite(const char* name, const Vec3& value, const char* unit)
+{
+  if (!isFinite(value))
+  {
+    throw std::invalid_argument(std::string(name) + " must be a finite vector in " + unit +
+      " (got " + describe(value.x) + " " + describe(value.y) + " " + describe(value.z) + ")");
+  }
+}
+
 void validate(const ModelParameters& model)
 {
   requirePositive("ArealDensity", model.arealDensity);
   requirePositive("C0", model.c0);
   requirePositive("StretchDamping", model.stretchDamping, true);
-  if (!isFinite(model.gravity))
-  {
-    throw std::invalid_argument("Gravity must be a finite vector in m/s^2 (got " +
-      describe(model.gravity.x) + " " + describe(model.gravity.y) + " " +
-      describe(model.gravity.z) + ")");
-  }
+  requireFinite("Gravity", model.gravity, "m/s^2");
+  requirePositive("C3", model.c3, true);
+  requireFinite("Wind", model.wind, "m/s");
 }
 
 void validate(const StepControl& control)

@@ -30,6 +30,8 @@ struct ModelParameters
   double c0 = 1000.0;            // C0, energy scale of one yarn segment (eq. 6, 7), J
   double stretchDamping = 0.9;   // StretchDamping, decay rate of stretch oscillations (section 4.1), 1/s
   Vec3 gravity{ 0.0, 0.0, -9.81 }; // Gravity, m/s^2 (z is up)
+  double c3 = 0.0;               // C3, air resistance coefficient (eq. 21), kg/m^3; 0 = vacuum
+  Vec3 wind{ 0.0, 0.0, 0.0 };    // Wind, velocity of the air, m/s
 };
 
 struct StepControl
@@ -48,5 +50,8 @@ void validate(const StepControl& control);
 /// Throws std::invalid_argument unless value is finite and > 0 (or >= 0 when
 /// zeroAllowed); the message is "<name> must be ... (got <value>)".
 void requirePositive(const char* name, double value, bool zeroAllowed = false);
+
+/// Throws std::invalid_argument unless every component is finite.
+void requireFinite(const char* name, const Vec3& value, const char* unit);
 
 } // namespace cloth

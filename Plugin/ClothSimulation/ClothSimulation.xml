@@ -3,7 +3,7 @@
     <SourceProxy name="ClothSimulation" class="vtkClothSimulation" label="Cloth Simulation">
       <Documentation
         short_help="Particle cloth simulation (Breen/Kawabata particle model)."
-        long_help="Simulates a cloth with the particle model of 'Practical clothes modeling and simulation': particles at yarn crossings, stretch and compression wells (eq. 6, 7, 18) with stretch damping (section 4.1), gravity, explicit Euler with an adaptive (CFL) time step.">
+        long_help="Simulates a cloth with the particle model of 'Practical clothes modeling and simulation': particles at yarn crossings, stretch and compression wells (eq. 6, 7, 18) with stretch damping (section 4.1), gravity, air resistance (eq. 21), explicit Euler with an adaptive (CFL) time step.">
         A time-aware source: it advertises time steps 0, OutputInterval, ..., Duration.
         Playing forward advances the cached simulation incrementally; stepping back in
         time or changing any property restarts it from t = 0. SI units throughout
@@ -64,6 +64,25 @@
         <DoubleRangeDomain name="range" />
         <Documentation>
           Gravitational acceleration in m/s^2. z is up.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="C3" command="SetC3"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="10" />
+        <Documentation>
+          C3, air resistance coefficient of eq. 21, in kg/m^3 (0 or more). Each particle
+          feels C3 a |n.U| U, with a its area, n the surface normal and U the wind
+          relative to the particle. 0 is vacuum; about 0.6 is air (half the density of
+          air times the drag coefficient of a flat plate).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="Wind" command="SetWind"
+        number_of_elements="3" default_values="0 0 0">
+        <DoubleRangeDomain name="range" />
+        <Documentation>
+          Velocity of the air in m/s (acts only when C3 is above 0).
         </Documentation>
       </DoubleVectorProperty>
 
@@ -164,6 +183,8 @@
       </PropertyGroup>
       <PropertyGroup label="Environment">
         <Property name="Gravity" />
+        <Property name="C3" />
+        <Property name="Wind" />
       </PropertyGroup>
       <PropertyGroup label="Time">
         <Property name="Integrator" />

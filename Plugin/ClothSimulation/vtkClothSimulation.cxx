@@ -135,6 +135,8 @@ vtkClothSimulation::vtkClothSimulation()
   , C0(1000.0)
   , StretchDamping(0.9)
   , Gravity{ 0.0, 0.0, -9.81 }
+  , C3(0.0)
+  , Wind{ 0.0, 0.0, 0.0 }
   , Pinning(PIN_TOP_CORNERS)
   , Integrator(EXPLICIT_EULER)
   , Duration(2.0)
@@ -257,6 +259,8 @@ int vtkClothSimulation::RequestData(
     model.c0 = this->C0;
     model.stretchDamping = this->StretchDamping;
     model.gravity = cloth::Vec3{ this->Gravity[0], this->Gravity[1], this->Gravity[2] };
+    model.c3 = this->C3;
+    model.wind = cloth::Vec3{ this->Wind[0], this->Wind[1], this->Wind[2] };
     cloth::StepControl control;
     control.cfl = this->CFL;
     control.minStep = this->MinTimeStep;
@@ -308,6 +312,9 @@ void vtkClothSimulation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StretchDamping: " << this->StretchDamping << " 1/s\n";
   os << indent << "Gravity: " << this->Gravity[0] << " " << this->Gravity[1] << " "
      << this->Gravity[2] << " m/s^2\n";
+  os << indent << "C3: " << this->C3 << " kg/m^3\n";
+  os << indent << "Wind: " << this->Wind[0] << " " << this->Wind[1] << " " << this->Wind[2]
+     << " m/s\n";
   os << indent << "Pinning: " << this->Pinning << "\n";
   os << indent << "Integrator: " << this->Integrator << "\n";
   os << indent << "Duration: " << this->Duration << " s\n";

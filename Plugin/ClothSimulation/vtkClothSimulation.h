@@ -85,6 +85,19 @@ public:
   ///@}
 
   ///@{
+  /// C3, air resistance coefficient of eq. 21, kg/m^3 (>= 0; 0 is vacuum, about
+  /// 0.6 is air: half its density times a flat plate's drag coefficient). Default 0.
+  vtkSetMacro(C3, double);
+  vtkGetMacro(C3, double);
+  ///@}
+
+  ///@{
+  /// Velocity of the air, m/s. Default (0, 0, 0).
+  vtkSetVector3Macro(Wind, double);
+  vtkGetVector3Macro(Wind, double);
+  ///@}
+
+  ///@{
   /// Which particles are held: PIN_NONE, PIN_TOP_CORNERS (default), PIN_TOP_EDGE.
   vtkSetMacro(Pinning, int);
   vtkGetMacro(Pinning, int);
@@ -144,6 +157,8 @@ protected:
   double C0;
   double StretchDamping;
   double Gravity[3];
+  double C3;
+  double Wind[3];
   int Pinning;
   int Integrator;
   double Duration;

@@ -3,6 +3,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(ClothCoreTests
   TestAdaptiveTimeStep.cxx
+  TestAirResistance.cxx
   TestClothGrid.cxx
   TestHangingCloth.cxx
   TestParameters.cxx

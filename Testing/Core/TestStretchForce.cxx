@@ -92,14 +92,7 @@ TEST(StretchForce, GridForceIsMinusGradientOfTotalEnergy)
 TEST(StretchForce, InternalForcesHaveNoNetForceOrTorque)
 {
   ClothState s = fixtures::perturbedSheet(9, 8, Sigma, 0.2, 5);
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> speed(-0.5, 0.5);
-  for (std::size_t p = 0; p < s.size(); ++p)
-  {
-    s.vx[p] = speed(rng);
-    s.vy[p] = speed(rng);
-    s.vz[p] = speed(rng);
-  }
+  fixtures::randomizeVelocities(s, 0.5, 3);
   ModelParameters model = fixtures::internalOnly(C0);
   model.stretchDamping = 3.0; // damping is internal too
   ForceField f;

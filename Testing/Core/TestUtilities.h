@@ -34,6 +34,20 @@ inline ClothState perturbedSheet(int nx, int ny, double sigma, double amplitude,
   return s;
 }
 
+/// Gives every particle a velocity with uniform random components in
+/// [-amplitude, amplitude] m/s.
+inline void randomizeVelocities(ClothState& s, double amplitude, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> speed(-amplitude, amplitude);
+  for (std::size_t p = 0; p < s.size(); ++p)
+  {
+    s.vx[p] = speed(rng);
+    s.vy[p] = speed(rng);
+    s.vz[p] = speed(rng);
+  }
+}
+
 /// Only internal forces: no gravity.
 inline ModelParameters internalOnly(double c0)
 {

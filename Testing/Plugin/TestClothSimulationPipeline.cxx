@@ -167,6 +167,8 @@ void testBadInput()
     { "C0", [](vtkClothSimulation* s, double v) { s->SetC0(v); }, false },
     { "StretchDamping", [](vtkClothSimulation* s, double v) { s->SetStretchDamping(v); }, true },
     { "Gravity", [](vtkClothSimulation* s, double v) { s->SetGravity(0, std::isnan(v) ? v : INFINITY, 0); }, true },
+    { "C3", [](vtkClothSimulation* s, double v) { s->SetC3(v); }, true },
+    { "Wind", [](vtkClothSimulation* s, double v) { s->SetWind(std::isnan(v) ? v : INFINITY, 0, 0); }, true },
     { "Duration", [](vtkClothSimulation* s, double v) { s->SetDuration(v); }, false },
     { "OutputInterval", [](vtkClothSimulation* s, double v) { s->SetOutputInterval(v); }, false },
     { "CFL", [](vtkClothSimulation* s, double v) { s->SetCFL(v); }, false },

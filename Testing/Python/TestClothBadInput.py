@@ -9,7 +9,8 @@ from paraview.simple import *  # noqa: E402,F403
 checks = support.Checks()
 
 NAN = float("nan")
-# property -> (good value, bad values); zero is legal for StretchDamping and Gravity.
+# property -> (good value, bad values); zero is legal for StretchDamping, C3,
+# Gravity and Wind.
 cases = {
     "Spacing": (1.0 / 16, [NAN, -1.0, 0.0]),
     "ArealDensity": (0.2, [NAN, -1.0, 0.0]),
@@ -21,6 +22,8 @@ cases = {
     "MinTimeStep": (1e-8, [NAN, -1.0, 0.0]),
     "MaxTimeStep": (1e-3, [NAN, -1.0, 0.0]),
     "Gravity": ([0.0, 0.0, -9.81], [[0.0, 0.0, NAN], [0.0, float("inf"), 0.0]]),
+    "C3": (0.0, [NAN, -1.0]),
+    "Wind": ([0.0, 0.0, 0.0], [[NAN, 0.0, 0.0], [0.0, 0.0, float("-inf")]]),
     "Resolution": ([17, 17], [[1, 1], [0, 5], [-3, 17]]),
 }
 
