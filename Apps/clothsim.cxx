@@ -41,6 +41,8 @@ Simulates the hanging-cloth scene headless and writes a ParaView .pvd time serie
   --areal-density KG_M2     fabric weight, kg/m^2 (default 0.2)
   --c0 J                    stretch/compression energy scale C0, J (default 1000)
   --stretch-damping RATE    stretch damping rate, 1/s (default 0.9)
+  --bending-rigidity WEFT WARP
+                            bending rigidity B of the yarns, N m (default 0 0)
   --c3 KG_M3                air resistance coefficient C3, kg/m^3 (default 0)
   --wind X Y Z              air velocity, m/s (default 0 0 0)
   --pinning NAME            none | corners | edge (default corners)
@@ -159,6 +161,12 @@ Options parse(int argc, char* argv[], vtkClothSimulation* source)
     else if (a == "--stretch-damping")
     {
       source->SetStretchDamping(parseNumber(a, value(a)));
+    }
+    else if (a == "--bending-rigidity")
+    {
+      const double weft = parseNumber(a, value(a));
+      const double warp = parseNumber(a, value(a));
+      source->SetBendingRigidity(weft, warp);
     }
     else if (a == "--c3")
     {

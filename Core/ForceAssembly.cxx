@@ -3,6 +3,7 @@
 #include "ForceAssembly.h"
 
 #include "AirResistance.h"
+#include "BendingForce.h"
 #include "StretchDamping.h"
 #include "StretchForce.h"
 
@@ -22,6 +23,7 @@ struct RowAccumulator
   double airSpeedMax = 0.0;
   double strainMax = -1.0;
   double stretchEnergy = 0.0;
+  double bendingEnergy = 0.0;
   double gravityEnergy = 0.0;
   double kineticEnergy = 0.0;
   bool finite = true;
@@ -59,6 +61,9 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
   const double c3 = model.c3;
   const Vec3 wind = model.wind;
   const double inverseDensity = 1.0 / model.arealDensity; // particle area = mass / w
+  const double bendWeft = model.bendingRigidityWeft;
+  const double bendWarp = model.bendingRigidityWarp;
+  const auto position = [&](std::size_t q) { return Vec3{ px[q], py[q], pz[q] }; };
 
   // Per-row partial sums, added in row order afterwards: the energies come out
   // bit-identical whatever the number of threads.
@@ -121,6 +126,42 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
         south = segment(p - row);
       }
 
+      // Bending: the three hinges along each yarn direction that p belongs to,
+      // centred at p - stride, p and p + stride; p is the second end, the centre
+      // or the first end of them (first end = the lower index).
+      auto hinges = [&](int along, int count, std::size_t stride, double rigidity) {
+        for (int centre = along - 1; centre <= along + 1; ++centre)
+        {
+          if (centre < 1 || centre > count - 2)
+          {
+            continue;
+          }
+          const std::size_t c = centre > along ? p + stride : (centre < along ? p - stride : p);
+          const HingeResponse h =
+            hingeResponse(position(c - stride), position(c), position(c + stride), rigidity, sigma);
+          if (centre == along)
+          {
+            force -= h.onFirst + h.onSecond;
+            acc.bendingEnergy += h.energy;
+          }
+          else
+          {
+            force += (centre > along) ? h.onFirst : h.onSecond;
+          }
+          // Gershgorin with the hinge's lightest mass: 1/mp + 1/sqrt(mp mq) <= 2/mMin.
+          const double mMin = std::min({ m[c - stride], m[c], m[c + stride] });
+          omegaSquared += 2.0 * h.stiffnessBound / mMin;
+        }
+      };
+      if (bendWeft > 0.0)
+      {
+        hinges(j, nx, 1, bendWeft);
+      }
+      if (bendWarp > 0.0)
+      {
+        hinges(i, ny, row, bendWarp);
+      }
+
       if (c3 > 0.0)
       {
         const Vec3 normal = surfaceNormal(hasEast ? &east : nullptr, hasWest ? &west : nullptr,
@@ -162,12 +203,13 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
       std::max(summary.airDampingRateMax, 2.0 * c3 * r.airSpeedMax * inverseDensity);
     summary.strainMax = std::max(summary.strainMax, r.strainMax);
     summary.stretchEnergy += r.stretchEnergy;
+    summary.bendingEnergy += r.bendingEnergy;
     summary.gravityEnergy += r.gravityEnergy;
     summary.kineticEnergy += r.kineticEnergy;
     summary.finite = summary.finite && r.finite;
   }
   summary.finite = summary.finite && std::isfinite(summary.omegaSquaredMax) &&
-    std::isfinite(summary.stretchEnergy);
+    std::isfinite(summary.stretchEnergy) && std::isfinite(summary.bendingEnergy);
   return summary;
 }
 

@@ -1,6 +1,6 @@
 // Assembly of the per-particle force (section 4, "particle_forces"): gravity, the
 // stretch/compression segments of eq. 6, 7, 18 and their damping (section 4.1),
-// and air resistance (eq. 21).
+// bending (eq. 11-14, 19, elastic), and air resistance (eq. 21).
 // Assembly gathers: each particle sums the segments to its four neighbours itself,
 // so threads never write the same memory and the result does not depend on the
 // thread count. The same pass measures what the adaptive step needs (stiffness,
@@ -39,9 +39,13 @@ struct ForceSummary
   double airDampingRateMax = 0.0; // largest |dF_air/dv| / m over free particles, 1/s
   double strainMax = 0.0;      // largest segment strain, dimensionless
   double stretchEnergy = 0.0;  // sum of S and R over all segments, J
+  double bendingEnergy = 0.0;  // sum over all weft and warp hinges, J
   double gravityEnergy = 0.0;  // -sum m g.x, J (zero at the origin)
   double kineticEnergy = 0.0;  // sum m v^2 / 2 over free particles, J
   bool finite = true;          // false when a force or position is NaN/inf
+
+  /// Gravity, stretch and bending energy, J.
+  double potentialEnergy() const { return gravityEnergy + stretchEnergy + bendingEnergy; }
 };
 
 /// Computes forces at the current state into `out` (resized as needed).

@@ -57,6 +57,8 @@ void validate(const ModelParameters& model)
   requirePositive("C0", model.c0);
   requirePositive("StretchDamping", model.stretchDamping, true);
   requireFinite("Gravity", model.gravity, "m/s^2");
+  requirePositive("BendingRigidityWeft", model.bendingRigidityWeft, true);
+  requirePositive("BendingRigidityWarp", model.bendingRigidityWarp, true);
   requirePositive("C3", model.c3, true);
   requireFinite("Wind", model.wind, "m/s");
 }

@@ -30,6 +30,10 @@ struct ModelParameters
   double c0 = 1000.0;            // C0, energy scale of one yarn segment (eq. 6, 7), J
   double stretchDamping = 0.9;   // StretchDamping, decay rate of stretch oscillations (section 4.1), 1/s
   Vec3 gravity{ 0.0, 0.0, -9.81 }; // Gravity, m/s^2 (z is up)
+  // Bending rigidity B per unit width of the weft and warp yarns (KES B), N m;
+  // 0 leaves the yarns free to fold. Elastic (linear M = B K) so far.
+  double bendingRigidityWeft = 0.0;
+  double bendingRigidityWarp = 0.0;
   double c3 = 0.0;               // C3, air resistance coefficient (eq. 21), kg/m^3; 0 = vacuum
   Vec3 wind{ 0.0, 0.0, 0.0 };    // Wind, velocity of the air, m/s
 };

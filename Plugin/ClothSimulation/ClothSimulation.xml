@@ -3,13 +3,13 @@
     <SourceProxy name="ClothSimulation" class="vtkClothSimulation" label="Cloth Simulation">
       <Documentation
         short_help="Particle cloth simulation (Breen/Kawabata particle model)."
-        long_help="Simulates a cloth with the particle model of 'Practical clothes modeling and simulation': particles at yarn crossings, stretch and compression wells (eq. 6, 7, 18) with stretch damping (section 4.1), gravity, air resistance (eq. 21), explicit Euler with an adaptive (CFL) time step.">
+        long_help="Simulates a cloth with the particle model of 'Practical clothes modeling and simulation': particles at yarn crossings, stretch and compression wells (eq. 6, 7, 18) with stretch damping (section 4.1), elastic bending (eq. 11-14, 19), gravity, air resistance (eq. 21), explicit Euler with an adaptive (CFL) time step.">
         A time-aware source: it advertises time steps 0, OutputInterval, ..., Duration.
         Playing forward advances the cached simulation incrementally; stepping back in
         time or changing any property restarts it from t = 0. SI units throughout
         (m, kg, s, N, J). Output: a quad mesh with point arrays Velocity (m/s), Force (N),
         Strain and Pinned, and field data SimulationTime, StepCount, TimeStep,
-        KineticEnergy, PotentialEnergy, StretchEnergy, GravityEnergy and MaxStrain.
+        KineticEnergy, PotentialEnergy, StretchEnergy, BendingEnergy, GravityEnergy and MaxStrain.
       </Documentation>
 
       <IntVectorProperty name="Resolution" command="SetResolution"
@@ -56,6 +56,17 @@
           Decay rate c of the stretch and compression oscillations, f(t) = exp(-c t) of
           section 4.1, in 1/s (0 or more). Acts on the relative velocity along each
           segment, so a falling or swinging cloth is not slowed down by it.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="BendingRigidity" label="Bending Rigidity" command="SetBendingRigidity"
+        number_of_elements="2" default_values="0 0">
+        <DoubleRangeDomain name="range" min="0 0" max="0.01 0.01" />
+        <Documentation>
+          Bending rigidity B per unit width of the weft and the warp yarns (the KES B), in
+          N m (0 or more; 1 gf cm^2/cm = 9.80665e-5 N m). Each hinge of three particles
+          along a yarn stores the energy sigma^2 B K^2 / 2 with the curvature
+          K = 2 cos(theta/2) / sigma of the paper's Figure 3 (elastic, M = B K).
         </Documentation>
       </DoubleVectorProperty>
 
@@ -180,6 +191,7 @@
         <Property name="ArealDensity" />
         <Property name="C0" />
         <Property name="StretchDamping" />
+        <Property name="BendingRigidity" />
       </PropertyGroup>
       <PropertyGroup label="Environment">
         <Property name="Gravity" />

@@ -120,8 +120,9 @@ void fillOutput(const cloth::Simulation& sim, vtkPolyData* output)
   fd->AddArray(steps);
   addScalar(fd, "TimeStep", s.lastTimeStep);
   addScalar(fd, "KineticEnergy", summary.kineticEnergy);
-  addScalar(fd, "PotentialEnergy", summary.gravityEnergy + summary.stretchEnergy);
+  addScalar(fd, "PotentialEnergy", summary.potentialEnergy());
   addScalar(fd, "StretchEnergy", summary.stretchEnergy);
+  addScalar(fd, "BendingEnergy", summary.bendingEnergy);
   addScalar(fd, "GravityEnergy", summary.gravityEnergy);
   addScalar(fd, "MaxStrain", summary.strainMax);
 }
@@ -135,6 +136,7 @@ vtkClothSimulation::vtkClothSimulation()
   , C0(1000.0)
   , StretchDamping(0.9)
   , Gravity{ 0.0, 0.0, -9.81 }
+  , BendingRigidity{ 0.0, 0.0 }
   , C3(0.0)
   , Wind{ 0.0, 0.0, 0.0 }
   , Pinning(PIN_TOP_CORNERS)
@@ -259,6 +261,8 @@ int vtkClothSimulation::RequestData(
     model.c0 = this->C0;
     model.stretchDamping = this->StretchDamping;
     model.gravity = cloth::Vec3{ this->Gravity[0], this->Gravity[1], this->Gravity[2] };
+    model.bendingRigidityWeft = this->BendingRigidity[0];
+    model.bendingRigidityWarp = this->BendingRigidity[1];
     model.c3 = this->C3;
     model.wind = cloth::Vec3{ this->Wind[0], this->Wind[1], this->Wind[2] };
     cloth::StepControl control;
@@ -312,6 +316,8 @@ void vtkClothSimulation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StretchDamping: " << this->StretchDamping << " 1/s\n";
   os << indent << "Gravity: " << this->Gravity[0] << " " << this->Gravity[1] << " "
      << this->Gravity[2] << " m/s^2\n";
+  os << indent << "BendingRigidity: " << this->BendingRigidity[0] << " "
+     << this->BendingRigidity[1] << " N m\n";
   os << indent << "C3: " << this->C3 << " kg/m^3\n";
   os << indent << "Wind: " << this->Wind[0] << " " << this->Wind[1] << " " << this->Wind[2]
      << " m/s\n";

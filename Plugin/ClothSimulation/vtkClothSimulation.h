@@ -12,7 +12,8 @@
  * Velocity (m/s), Force (N), Strain (largest (r - sigma)/sigma of the particle's
  * segments) and Pinned, and field data SimulationTime (s), StepCount (steps since
  * t = 0), TimeStep (last dt, s), KineticEnergy, PotentialEnergy (gravity +
- * stretch), StretchEnergy and GravityEnergy (J).
+ * stretch + bending), StretchEnergy, BendingEnergy and GravityEnergy (J), and
+ * MaxStrain.
  *
  * Parameter values are checked when the pipeline executes, not in the setters:
  * a NaN, negative or out-of-range value gives an error naming the property and an
@@ -82,6 +83,13 @@ public:
   /// Gravitational acceleration, m/s^2. Default (0, 0, -9.81): z is up.
   vtkSetVector3Macro(Gravity, double);
   vtkGetVector3Macro(Gravity, double);
+  ///@}
+
+  ///@{
+  /// Bending rigidity B per unit width of the weft and warp yarns (KES B), N m
+  /// (>= 0; 1 gf cm^2/cm = 9.80665e-5 N m). Elastic: M = B K. Default 0 0.
+  vtkSetVector2Macro(BendingRigidity, double);
+  vtkGetVector2Macro(BendingRigidity, double);
   ///@}
 
   ///@{
@@ -157,6 +165,7 @@ protected:
   double C0;
   double StretchDamping;
   double Gravity[3];
+  double BendingRigidity[2];
   double C3;
   double Wind[3];
   int Pinning;

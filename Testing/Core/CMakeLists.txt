@@ -4,7 +4,9 @@ include(GoogleTest)
 add_executable(ClothCoreTests
   TestAdaptiveTimeStep.cxx
   TestAirResistance.cxx
+  TestBendingForce.cxx
   TestClothGrid.cxx
+  TestForceAssembly.cxx
   TestHangingCloth.cxx
   TestParameters.cxx
   TestStretchForce.cxx)

@@ -118,11 +118,13 @@ TEST(HangingCloth, EnergyIsConservedWithoutDampingAndDecaysWithIt)
 {
   ModelParameters model;
   model.stretchDamping = 0.0;
+  model.bendingRigidityWeft = 1e-4; // N m: the hinge energy enters the balance too
+  model.bendingRigidityWarp = 2e-4;
   StepControl control;
   control.cfl = 0.1;
   auto totalEnergy = [](const Simulation& sim) {
     const ForceSummary& s = sim.summary();
-    return s.kineticEnergy + s.gravityEnergy + s.stretchEnergy;
+    return s.kineticEnergy + s.potentialEnergy();
   };
   Simulation sim(scene(17, 1.0 / 16), model, control);
   const double e0 = totalEnergy(sim);

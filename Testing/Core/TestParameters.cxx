@@ -51,6 +51,8 @@ TEST(Parameters, EveryNumericPropertyRejectsBadValues)
     { "C0", [](auto&, auto& m, auto&, double v) { m.c0 = v; }, false },
     { "StretchDamping", [](auto&, auto& m, auto&, double v) { m.stretchDamping = v; }, true },
     { "Gravity", [](auto&, auto& m, auto&, double v) { m.gravity.y = std::isnan(v) ? v : std::numeric_limits<double>::infinity(); }, true },
+    { "BendingRigidityWeft", [](auto&, auto& m, auto&, double v) { m.bendingRigidityWeft = v; }, true },
+    { "BendingRigidityWarp", [](auto&, auto& m, auto&, double v) { m.bendingRigidityWarp = v; }, true },
     { "C3", [](auto&, auto& m, auto&, double v) { m.c3 = v; }, true },
     { "Wind", [](auto&, auto& m, auto&, double v) { m.wind.x = std::isnan(v) ? v : std::numeric_limits<double>::infinity(); }, true },
     { "CFL", [](auto&, auto&, auto& c, double v) { c.cfl = v; }, false },

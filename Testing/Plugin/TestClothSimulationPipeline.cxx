@@ -127,6 +127,7 @@ void testTimeSteps()
 void testOutput()
 {
   auto source = smallSource();
+  source->SetBendingRigidity(1e-4, 2e-4);
   source->UpdateTimeStep(0.3);
   vtkPolyData* out = source->GetOutput();
   CHECK(out->GetNumberOfPoints() == 17 * 17, "one point per particle");
@@ -140,9 +141,11 @@ void testOutput()
     CHECK(std::isfinite(field(source, name)), "field data " << name);
   }
   CHECK(field(source, "KineticEnergy") > 0.0, "the cloth moves");
+  CHECK(field(source, "BendingEnergy") > 0.0, "the sagging cloth bends its yarns");
   CHECK(std::abs(field(source, "PotentialEnergy") -
-          (field(source, "GravityEnergy") + field(source, "StretchEnergy"))) < 1e-12,
-    "PotentialEnergy = gravity + stretch");
+          (field(source, "GravityEnergy") + field(source, "StretchEnergy") +
+            field(source, "BendingEnergy"))) < 1e-12,
+    "PotentialEnergy = gravity + stretch + bending");
   vtkDataArray* pinned = out->GetPointData()->GetArray("Pinned");
   double pinnedCount = 0;
   for (vtkIdType p = 0; p < pinned->GetNumberOfTuples(); ++p)
@@ -167,6 +170,7 @@ void testBadInput()
     { "C0", [](vtkClothSimulation* s, double v) { s->SetC0(v); }, false },
     { "StretchDamping", [](vtkClothSimulation* s, double v) { s->SetStretchDamping(v); }, true },
     { "Gravity", [](vtkClothSimulation* s, double v) { s->SetGravity(0, std::isnan(v) ? v : INFINITY, 0); }, true },
+    { "BendingRigidity", [](vtkClothSimulation* s, double v) { s->SetBendingRigidity(0, v); }, true },
     { "C3", [](vtkClothSimulation* s, double v) { s->SetC3(v); }, true },
     { "Wind", [](vtkClothSimulation* s, double v) { s->SetWind(std::isnan(v) ? v : INFINITY, 0, 0); }, true },
     { "Duration", [](vtkClothSimulation* s, double v) { s->SetDuration(v); }, false },

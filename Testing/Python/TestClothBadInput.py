@@ -9,8 +9,8 @@ from paraview.simple import *  # noqa: E402,F403
 checks = support.Checks()
 
 NAN = float("nan")
-# property -> (good value, bad values); zero is legal for StretchDamping, C3,
-# Gravity and Wind.
+# property -> (good value, bad values); zero is legal for StretchDamping,
+# BendingRigidity, C3, Gravity and Wind.
 cases = {
     "Spacing": (1.0 / 16, [NAN, -1.0, 0.0]),
     "ArealDensity": (0.2, [NAN, -1.0, 0.0]),
@@ -22,6 +22,7 @@ cases = {
     "MinTimeStep": (1e-8, [NAN, -1.0, 0.0]),
     "MaxTimeStep": (1e-3, [NAN, -1.0, 0.0]),
     "Gravity": ([0.0, 0.0, -9.81], [[0.0, 0.0, NAN], [0.0, float("inf"), 0.0]]),
+    "BendingRigidity": ([0.0, 0.0], [[NAN, 0.0], [0.0, -1.0]]),
     "C3": (0.0, [NAN, -1.0]),
     "Wind": ([0.0, 0.0, 0.0], [[NAN, 0.0, 0.0], [0.0, 0.0, float("-inf")]]),
     "Resolution": ([17, 17], [[1, 1], [0, 5], [-3, 17]]),

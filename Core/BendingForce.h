@@ -1,0 +1,55 @@
+// Bending of the yarns (eq. 11-14, 16, 19; Figures 3 and 13), elastic part: a
+// hinge is a particle with its two neighbours along a yarn (weft: west and east;
+// warp: south and north), enclosing the angle theta (pi when flat). Its curvature
+// is K = 2 cos(theta/2) / sigma (Figure 3), and with the linear moment law
+// M = B K (B the KES bending rigidity per unit width, N m) the energy of eq. 12
+// over the hinge's sigma x sigma patch is
+//   U = sigma^2 B K^2 / 2 = B (1 + cos theta) = B (1 + e1.e2),
+// e1, e2 the unit vectors from the centre to the two ends. Its exact gradient
+// gives the forces; on the end particles they lie in the bending plane,
+// perpendicular to the arm (the paper's (m x u) / sigma of eq. 19, with the arm
+// length for sigma), and the centre takes minus their sum, so a hinge exerts no
+// net force and no net torque. The hysteresis of sections 3.3 and 4.2 (branches
+// of f(x) = kx - d) is not part of this term yet.
+#pragma once
+
+#include "Vec3.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cloth
+{
+
+struct HingeResponse
+{
+  Vec3 onFirst;     // force on the first end particle, N
+  Vec3 onSecond;    // force on the second end particle, N (centre: -(first + second))
+  double energy;    // J
+  double curvature; // K = 2 cos(theta / 2) / sigma, 1/m
+  // Bound on the block row sums of the hinge's Hessian, N/m: with
+  // |d(e1.e2)/dx| <= 1/l per arm, 4 B (1/l1 + 1/l2)^2 covers all three particles.
+  double stiffnessBound;
+};
+
+/// Elastic hinge: centre at c, ends a and b (m), rigidity B (N m), rest spacing
+/// sigma (m, only for the reported curvature). Ends must not coincide with c.
+inline HingeResponse hingeResponse(const Vec3& a, const Vec3& c, const Vec3& b, double rigidity, double sigma)
+{
+  const Vec3 d1 = a - c;
+  const Vec3 d2 = b - c;
+  const double inverseL1 = 1.0 / norm(d1);
+  const double inverseL2 = 1.0 / norm(d2);
+  const Vec3 e1 = inverseL1 * d1;
+  const Vec3 e2 = inverseL2 * d2;
+  const double cosine = dot(e1, e2);
+  // dU/da = B (e2 - cos e1) / l1, and the force is minus that.
+  const Vec3 onFirst = (-rigidity * inverseL1) * (e2 - cosine * e1);
+  const Vec3 onSecond = (-rigidity * inverseL2) * (e1 - cosine * e2);
+  const double curvature = std::sqrt(std::max(0.0, 2.0 * (1.0 + cosine))) / sigma;
+  const double inverseLengths = inverseL1 + inverseL2;
+  return { onFirst, onSecond, rigidity * (1.0 + cosine), curvature,
+    4.0 * rigidity * inverseLengths * inverseLengths };
+}
+
+} // namespace cloth
