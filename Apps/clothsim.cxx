@@ -43,6 +43,7 @@ Simulates the hanging-cloth scene headless and writes a ParaView .pvd time serie
   --stretch-damping RATE    stretch damping rate, 1/s (default 0.9)
   --bending-rigidity WEFT WARP
                             bending rigidity B of the yarns, N m (default 0 0)
+  --shear-rigidity G        shear rigidity G of the weave, N/m per rad (default 0)
   --c3 KG_M3                air resistance coefficient C3, kg/m^3 (default 0)
   --wind X Y Z              air velocity, m/s (default 0 0 0)
   --pinning NAME            none | corners | edge (default corners)
@@ -167,6 +168,10 @@ Options parse(int argc, char* argv[], vtkClothSimulation* source)
       const double weft = parseNumber(a, value(a));
       const double warp = parseNumber(a, value(a));
       source->SetBendingRigidity(weft, warp);
+    }
+    else if (a == "--shear-rigidity")
+    {
+      source->SetShearRigidity(parseNumber(a, value(a)));
     }
     else if (a == "--c3")
     {

@@ -13,7 +13,7 @@
 // of f(x) = kx - d) is not part of this term yet.
 #pragma once
 
-#include "Vec3.h"
+#include "ArmPair.h"
 
 #include <algorithm>
 #include <cmath>
@@ -36,18 +36,13 @@ struct HingeResponse
 /// sigma (m, only for the reported curvature). Ends must not coincide with c.
 inline HingeResponse hingeResponse(const Vec3& a, const Vec3& c, const Vec3& b, double rigidity, double sigma)
 {
-  const Vec3 d1 = a - c;
-  const Vec3 d2 = b - c;
-  const double inverseL1 = 1.0 / norm(d1);
-  const double inverseL2 = 1.0 / norm(d2);
-  const Vec3 e1 = inverseL1 * d1;
-  const Vec3 e2 = inverseL2 * d2;
-  const double cosine = dot(e1, e2);
-  // dU/da = B (e2 - cos e1) / l1, and the force is minus that.
-  const Vec3 onFirst = (-rigidity * inverseL1) * (e2 - cosine * e1);
-  const Vec3 onSecond = (-rigidity * inverseL2) * (e1 - cosine * e2);
+  const ArmPair arms = armPair(a, c, b);
+  const double cosine = arms.cosine;
+  // U = B (1 + e1.e2): the forces are -B times the gradient of the cosine.
+  const Vec3 onFirst = -rigidity * arms.cosineGradientFirst();
+  const Vec3 onSecond = -rigidity * arms.cosineGradientSecond();
   const double curvature = std::sqrt(std::max(0.0, 2.0 * (1.0 + cosine))) / sigma;
-  const double inverseLengths = inverseL1 + inverseL2;
+  const double inverseLengths = arms.inverseL1 + arms.inverseL2;
   return { onFirst, onSecond, rigidity * (1.0 + cosine), curvature,
     4.0 * rigidity * inverseLengths * inverseLengths };
 }

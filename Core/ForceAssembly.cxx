@@ -1,9 +1,17 @@
-// Gather-style force assembly over the particle grid (eq. 18 for the segments,
-// F = m g for gravity, section 4.1 damping), OpenMP-parallel over rows.
+// Gather-style force assembly over the particle grid, OpenMP-parallel over rows,
+// in two passes that each write only their own particle's memory:
+//   1. every particle evaluates the bending hinges and shear quadrants centred on
+//      it and stores the forces they exert on its neighbours (CentreTerms);
+//   2. every particle sums gravity, its four stretch segments (eq. 18, with the
+//      section 4.1 damping), air (eq. 21), minus the reactions of its own hinges
+//      and quadrants, and what its neighbours' hinges and quadrants exert on it.
+// Each term is computed once, no two threads write the same memory, and the
+// result does not depend on the number of threads.
 #include "ForceAssembly.h"
 
 #include "AirResistance.h"
 #include "BendingForce.h"
+#include "ShearForce.h"
 #include "StretchDamping.h"
 #include "StretchForce.h"
 
@@ -24,6 +32,7 @@ struct RowAccumulator
   double strainMax = -1.0;
   double stretchEnergy = 0.0;
   double bendingEnergy = 0.0;
+  double shearEnergy = 0.0;
   double gravityEnergy = 0.0;
   double kineticEnergy = 0.0;
   bool finite = true;
@@ -63,16 +72,92 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
   const double inverseDensity = 1.0 / model.arealDensity; // particle area = mass / w
   const double bendWeft = model.bendingRigidityWeft;
   const double bendWarp = model.bendingRigidityWarp;
+  const double shear = model.shearRigidity;
+  double* shearAngleOut = out.shearAngle.data();
   const auto position = [&](std::size_t q) { return Vec3{ px[q], py[q], pz[q] }; };
 
   // Per-row partial sums, added in row order afterwards: the energies come out
   // bit-identical whatever the number of threads.
   std::vector<RowAccumulator> rows(static_cast<std::size_t>(ny));
 
+  // Pass 1: bending hinges and shear quadrants, each evaluated at its centre.
+  const bool structural = bendWeft > 0.0 || bendWarp > 0.0 || shear > 0.0;
+  CentreTerms* terms = structural ? out.centreTerms.data() : nullptr;
+  if (structural)
+  {
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < ny; ++i)
+    {
+      RowAccumulator& acc = rows[static_cast<std::size_t>(i)];
+      const std::size_t row = static_cast<std::size_t>(nx);
+      for (int j = 0; j < nx; ++j)
+      {
+        const std::size_t p = g.index(i, j);
+        CentreTerms t{};
+        const Vec3 centre = position(p);
+        // The term's share of the stiffness bound, for each of its particles
+        // (Gershgorin with the lightest of them: 1/m + 1/sqrt(m m') <= 2/m_min).
+        auto share = [&](double bound, std::size_t a, std::size_t b) {
+          t.omegaSquared += 2.0 * bound / std::min({ m[a], m[p], m[b] });
+        };
+        if (bendWeft > 0.0 && j > 0 && j + 1 < nx)
+        {
+          const HingeResponse h = hingeResponse(position(p - 1), centre, position(p + 1), bendWeft, sigma);
+          t.weftHinge[0] = h.onFirst;
+          t.weftHinge[1] = h.onSecond;
+          acc.bendingEnergy += h.energy;
+          share(h.stiffnessBound, p - 1, p + 1);
+        }
+        if (bendWarp > 0.0 && i > 0 && i + 1 < ny)
+        {
+          const HingeResponse h = hingeResponse(position(p - row), centre, position(p + row), bendWarp, sigma);
+          t.warpHinge[0] = h.onFirst;
+          t.warpHinge[1] = h.onSecond;
+          acc.bendingEnergy += h.energy;
+          share(h.stiffnessBound, p - row, p + row);
+        }
+        double angleSum = 0.0;
+        int quadrants = 0;
+        if (shear > 0.0)
+        {
+          const bool hasEast = j + 1 < nx, hasWest = j > 0, hasNorth = i + 1 < ny, hasSouth = i > 0;
+          // (slot, present, first arm, second arm) in the CentreTerms order.
+          const struct
+          {
+            bool present;
+            std::size_t first, second;
+          } arms[4] = { { hasEast && hasNorth, p + 1, p + row }, { hasNorth && hasWest, p + row, p - 1 },
+            { hasWest && hasSouth, p - 1, p - row }, { hasSouth && hasEast, p - row, p + 1 } };
+          for (int k = 0; k < 4; ++k)
+          {
+            if (!arms[k].present)
+            {
+              continue;
+            }
+            const QuadrantResponse q =
+              quadrantResponse(position(arms[k].first), centre, position(arms[k].second), shear, sigma);
+            t.quadrant[k][0] = q.onFirst;
+            t.quadrant[k][1] = q.onSecond;
+            acc.shearEnergy += q.energy;
+            angleSum += std::abs(q.angle);
+            ++quadrants;
+            share(q.stiffnessBound, arms[k].first, arms[k].second);
+          }
+        }
+        shearAngleOut[p] = quadrants > 0 ? angleSum / quadrants : 0.0;
+        terms[p] = t;
+      }
+    }
+  }
+  else
+  {
+    std::fill(out.shearAngle.begin(), out.shearAngle.end(), 0.0);
+  }
+
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < ny; ++i)
   {
-    RowAccumulator acc;
+    RowAccumulator acc = rows[static_cast<std::size_t>(i)]; // pass 1's energies
     for (int j = 0; j < nx; ++j)
     {
       const std::size_t p = g.index(i, j);
@@ -126,40 +211,44 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
         south = segment(p - row);
       }
 
-      // Bending: the three hinges along each yarn direction that p belongs to,
-      // centred at p - stride, p and p + stride; p is the second end, the centre
-      // or the first end of them (first end = the lower index).
-      auto hinges = [&](int along, int count, std::size_t stride, double rigidity) {
-        for (int centre = along - 1; centre <= along + 1; ++centre)
+      if (terms)
+      {
+        // Own hinges and quadrants: the centre takes minus the forces on the ends.
+        const CentreTerms& own = terms[p];
+        Vec3 reaction = own.weftHinge[0] + own.weftHinge[1] + own.warpHinge[0] + own.warpHinge[1];
+        for (const auto& q : own.quadrant)
         {
-          if (centre < 1 || centre > count - 2)
-          {
-            continue;
-          }
-          const std::size_t c = centre > along ? p + stride : (centre < along ? p - stride : p);
-          const HingeResponse h =
-            hingeResponse(position(c - stride), position(c), position(c + stride), rigidity, sigma);
-          if (centre == along)
-          {
-            force -= h.onFirst + h.onSecond;
-            acc.bendingEnergy += h.energy;
-          }
-          else
-          {
-            force += (centre > along) ? h.onFirst : h.onSecond;
-          }
-          // Gershgorin with the hinge's lightest mass: 1/mp + 1/sqrt(mp mq) <= 2/mMin.
-          const double mMin = std::min({ m[c - stride], m[c], m[c + stride] });
-          omegaSquared += 2.0 * h.stiffnessBound / mMin;
+          reaction += q[0] + q[1];
         }
-      };
-      if (bendWeft > 0.0)
-      {
-        hinges(j, nx, 1, bendWeft);
-      }
-      if (bendWarp > 0.0)
-      {
-        hinges(i, ny, row, bendWarp);
+        force -= reaction;
+        omegaSquared += own.omegaSquared;
+        // Neighbours' terms with p as an arm end (see CentreTerms for the slots).
+        // Their whole stiffness share is added, including terms p is not part
+        // of: an over-estimate, so still a bound.
+        if (hasEast)
+        {
+          const CentreTerms& t = terms[p + 1]; // p is its west end
+          force += t.weftHinge[0] + t.quadrant[1][1] + t.quadrant[2][0];
+          omegaSquared += t.omegaSquared;
+        }
+        if (hasWest)
+        {
+          const CentreTerms& t = terms[p - 1]; // p is its east end
+          force += t.weftHinge[1] + t.quadrant[0][0] + t.quadrant[3][1];
+          omegaSquared += t.omegaSquared;
+        }
+        if (hasNorth)
+        {
+          const CentreTerms& t = terms[p + row]; // p is its south end
+          force += t.warpHinge[0] + t.quadrant[2][1] + t.quadrant[3][0];
+          omegaSquared += t.omegaSquared;
+        }
+        if (hasSouth)
+        {
+          const CentreTerms& t = terms[p - row]; // p is its north end
+          force += t.warpHinge[1] + t.quadrant[0][1] + t.quadrant[1][0];
+          omegaSquared += t.omegaSquared;
+        }
       }
 
       if (c3 > 0.0)
@@ -204,12 +293,14 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
     summary.strainMax = std::max(summary.strainMax, r.strainMax);
     summary.stretchEnergy += r.stretchEnergy;
     summary.bendingEnergy += r.bendingEnergy;
+    summary.shearEnergy += r.shearEnergy;
     summary.gravityEnergy += r.gravityEnergy;
     summary.kineticEnergy += r.kineticEnergy;
     summary.finite = summary.finite && r.finite;
   }
   summary.finite = summary.finite && std::isfinite(summary.omegaSquaredMax) &&
-    std::isfinite(summary.stretchEnergy) && std::isfinite(summary.bendingEnergy);
+    std::isfinite(summary.stretchEnergy) && std::isfinite(summary.bendingEnergy) &&
+    std::isfinite(summary.shearEnergy);
   return summary;
 }
 

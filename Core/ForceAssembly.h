@@ -1,6 +1,7 @@
 // Assembly of the per-particle force (section 4, "particle_forces"): gravity, the
 // stretch/compression segments of eq. 6, 7, 18 and their damping (section 4.1),
-// bending (eq. 11-14, 19, elastic), and air resistance (eq. 21).
+// bending (eq. 11-14, 19) and shearing (eq. 15, 17, 20), both elastic so far, and
+// air resistance (eq. 21).
 // Assembly gathers: each particle sums the segments to its four neighbours itself,
 // so threads never write the same memory and the result does not depend on the
 // thread count. The same pass measures what the adaptive step needs (stiffness,
@@ -15,17 +16,33 @@
 namespace cloth
 {
 
+/// The forces a particle's own bending hinges and shear quadrants exert on the
+/// particles around it (pass 1 of the assembly), kept so that each term is
+/// computed once and gathered by every particle it acts on (pass 2). Terms that do
+/// not exist at a boundary hold zeros.
+struct CentreTerms
+{
+  Vec3 weftHinge[2];   // on the west and east neighbours
+  Vec3 warpHinge[2];   // on the south and north neighbours
+  Vec3 quadrant[4][2]; // east-north, north-west, west-south, south-east: on arm 1, arm 2
+  double omegaSquared; // each term's share of the stiffness bound, rad^2/s^2, summed
+};
+
 struct ForceField
 {
   std::vector<double> fx, fy, fz; // total force per particle, N
   std::vector<double> strain;     // per particle: largest (r - sigma)/sigma of its segments
+  std::vector<double> shearAngle; // per particle: mean |phi| of its quadrants, rad
+  std::vector<CentreTerms> centreTerms; // workspace of the assembly
 
   void resize(std::size_t n)
   {
+    centreTerms.assign(n, CentreTerms{});
     fx.assign(n, 0.0);
     fy.assign(n, 0.0);
     fz.assign(n, 0.0);
     strain.assign(n, 0.0);
+    shearAngle.assign(n, 0.0);
   }
 };
 
@@ -40,12 +57,16 @@ struct ForceSummary
   double strainMax = 0.0;      // largest segment strain, dimensionless
   double stretchEnergy = 0.0;  // sum of S and R over all segments, J
   double bendingEnergy = 0.0;  // sum over all weft and warp hinges, J
+  double shearEnergy = 0.0;    // sum over all quadrants, J
   double gravityEnergy = 0.0;  // -sum m g.x, J (zero at the origin)
   double kineticEnergy = 0.0;  // sum m v^2 / 2 over free particles, J
   bool finite = true;          // false when a force or position is NaN/inf
 
-  /// Gravity, stretch and bending energy, J.
-  double potentialEnergy() const { return gravityEnergy + stretchEnergy + bendingEnergy; }
+  /// Gravity, stretch, bending and shear energy, J.
+  double potentialEnergy() const
+  {
+    return gravityEnergy + stretchEnergy + bendingEnergy + shearEnergy;
+  }
 };
 
 /// Computes forces at the current state into `out` (resized as needed).

@@ -59,6 +59,7 @@ void validate(const ModelParameters& model)
   requireFinite("Gravity", model.gravity, "m/s^2");
   requirePositive("BendingRigidityWeft", model.bendingRigidityWeft, true);
   requirePositive("BendingRigidityWarp", model.bendingRigidityWarp, true);
+  requirePositive("ShearRigidity", model.shearRigidity, true);
   requirePositive("C3", model.c3, true);
   requireFinite("Wind", model.wind, "m/s");
 }

@@ -34,6 +34,9 @@ struct ModelParameters
   // 0 leaves the yarns free to fold. Elastic (linear M = B K) so far.
   double bendingRigidityWeft = 0.0;
   double bendingRigidityWarp = 0.0;
+  // Shear rigidity G of the weave (KES G), N/m per radian of shear angle; 0
+  // leaves the weave free to shear. Elastic (linear F = G phi) so far.
+  double shearRigidity = 0.0;
   double c3 = 0.0;               // C3, air resistance coefficient (eq. 21), kg/m^3; 0 = vacuum
   Vec3 wind{ 0.0, 0.0, 0.0 };    // Wind, velocity of the air, m/s
 };

@@ -3,13 +3,14 @@
     <SourceProxy name="ClothSimulation" class="vtkClothSimulation" label="Cloth Simulation">
       <Documentation
         short_help="Particle cloth simulation (Breen/Kawabata particle model)."
-        long_help="Simulates a cloth with the particle model of 'Practical clothes modeling and simulation': particles at yarn crossings, stretch and compression wells (eq. 6, 7, 18) with stretch damping (section 4.1), elastic bending (eq. 11-14, 19), gravity, air resistance (eq. 21), explicit Euler with an adaptive (CFL) time step.">
+        long_help="Simulates a cloth with the particle model of 'Practical clothes modeling and simulation': particles at yarn crossings, stretch and compression wells (eq. 6, 7, 18) with stretch damping (section 4.1), elastic bending (eq. 11-14, 19) and shearing (eq. 15, 17, 20), gravity, air resistance (eq. 21), explicit Euler with an adaptive (CFL) time step.">
         A time-aware source: it advertises time steps 0, OutputInterval, ..., Duration.
         Playing forward advances the cached simulation incrementally; stepping back in
         time or changing any property restarts it from t = 0. SI units throughout
         (m, kg, s, N, J). Output: a quad mesh with point arrays Velocity (m/s), Force (N),
-        Strain and Pinned, and field data SimulationTime, StepCount, TimeStep,
-        KineticEnergy, PotentialEnergy, StretchEnergy, BendingEnergy, GravityEnergy and MaxStrain.
+        Strain, ShearAngle and Pinned, and field data SimulationTime, StepCount, TimeStep,
+        KineticEnergy, PotentialEnergy, StretchEnergy, BendingEnergy, ShearEnergy, GravityEnergy
+        and MaxStrain.
       </Documentation>
 
       <IntVectorProperty name="Resolution" command="SetResolution"
@@ -67,6 +68,17 @@
           N m (0 or more; 1 gf cm^2/cm = 9.80665e-5 N m). Each hinge of three particles
           along a yarn stores the energy sigma^2 B K^2 / 2 with the curvature
           K = 2 cos(theta/2) / sigma of the paper's Figure 3 (elastic, M = B K).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="ShearRigidity" label="Shear Rigidity" command="SetShearRigidity"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1000" />
+        <Documentation>
+          Shear rigidity G of the weave (the KES G), in N/m per radian of shear angle (0
+          or more; 1 gf/cm/degree = 56.19 N/m per radian). Each of the four quadrant
+          angles around a particle stores G sigma^2 phi^2 / 8, phi its departure from
+          90 degrees (elastic, F = G phi).
         </Documentation>
       </DoubleVectorProperty>
 
@@ -192,6 +204,7 @@
         <Property name="C0" />
         <Property name="StretchDamping" />
         <Property name="BendingRigidity" />
+        <Property name="ShearRigidity" />
       </PropertyGroup>
       <PropertyGroup label="Environment">
         <Property name="Gravity" />

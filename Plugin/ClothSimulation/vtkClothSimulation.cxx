@@ -105,6 +105,11 @@ void fillOutput(const cloth::Simulation& sim, vtkPolyData* output)
   std::copy(f.strain.begin(), f.strain.end(), strain->GetPointer(0));
   pd->AddArray(strain);
   pd->SetActiveScalars("Strain");
+  vtkNew<vtkDoubleArray> shearAngle;
+  shearAngle->SetName("ShearAngle");
+  shearAngle->SetNumberOfTuples(n);
+  std::copy(f.shearAngle.begin(), f.shearAngle.end(), shearAngle->GetPointer(0));
+  pd->AddArray(shearAngle);
   vtkNew<vtkUnsignedCharArray> pinned;
   pinned->SetName("Pinned");
   pinned->SetNumberOfTuples(n);
@@ -123,6 +128,7 @@ void fillOutput(const cloth::Simulation& sim, vtkPolyData* output)
   addScalar(fd, "PotentialEnergy", summary.potentialEnergy());
   addScalar(fd, "StretchEnergy", summary.stretchEnergy);
   addScalar(fd, "BendingEnergy", summary.bendingEnergy);
+  addScalar(fd, "ShearEnergy", summary.shearEnergy);
   addScalar(fd, "GravityEnergy", summary.gravityEnergy);
   addScalar(fd, "MaxStrain", summary.strainMax);
 }
@@ -137,6 +143,7 @@ vtkClothSimulation::vtkClothSimulation()
   , StretchDamping(0.9)
   , Gravity{ 0.0, 0.0, -9.81 }
   , BendingRigidity{ 0.0, 0.0 }
+  , ShearRigidity(0.0)
   , C3(0.0)
   , Wind{ 0.0, 0.0, 0.0 }
   , Pinning(PIN_TOP_CORNERS)
@@ -263,6 +270,7 @@ int vtkClothSimulation::RequestData(
     model.gravity = cloth::Vec3{ this->Gravity[0], this->Gravity[1], this->Gravity[2] };
     model.bendingRigidityWeft = this->BendingRigidity[0];
     model.bendingRigidityWarp = this->BendingRigidity[1];
+    model.shearRigidity = this->ShearRigidity;
     model.c3 = this->C3;
     model.wind = cloth::Vec3{ this->Wind[0], this->Wind[1], this->Wind[2] };
     cloth::StepControl control;
@@ -318,6 +326,7 @@ void vtkClothSimulation::PrintSelf(ostream& os, vtkIndent indent)
      << this->Gravity[2] << " m/s^2\n";
   os << indent << "BendingRigidity: " << this->BendingRigidity[0] << " "
      << this->BendingRigidity[1] << " N m\n";
+  os << indent << "ShearRigidity: " << this->ShearRigidity << " N/m/rad\n";
   os << indent << "C3: " << this->C3 << " kg/m^3\n";
   os << indent << "Wind: " << this->Wind[0] << " " << this->Wind[1] << " " << this->Wind[2]
      << " m/s\n";

@@ -10,9 +10,11 @@
  *
  * Output: the cloth as a quad mesh (one point per particle) with point arrays
  * Velocity (m/s), Force (N), Strain (largest (r - sigma)/sigma of the particle's
- * segments) and Pinned, and field data SimulationTime (s), StepCount (steps since
+ * segments), ShearAngle (mean |phi| of its quadrants, rad) and Pinned, and field
+ * data SimulationTime (s), StepCount (steps since
  * t = 0), TimeStep (last dt, s), KineticEnergy, PotentialEnergy (gravity +
- * stretch + bending), StretchEnergy, BendingEnergy and GravityEnergy (J), and
+ * stretch + bending + shear), StretchEnergy, BendingEnergy, ShearEnergy and
+ * GravityEnergy (J), and
  * MaxStrain.
  *
  * Parameter values are checked when the pipeline executes, not in the setters:
@@ -93,6 +95,13 @@ public:
   ///@}
 
   ///@{
+  /// Shear rigidity G of the weave (KES G), N/m per radian (>= 0; 1 gf/cm/degree
+  /// = 56.19 N/m per radian). Elastic: F = G phi. Default 0.
+  vtkSetMacro(ShearRigidity, double);
+  vtkGetMacro(ShearRigidity, double);
+  ///@}
+
+  ///@{
   /// C3, air resistance coefficient of eq. 21, kg/m^3 (>= 0; 0 is vacuum, about
   /// 0.6 is air: half its density times a flat plate's drag coefficient). Default 0.
   vtkSetMacro(C3, double);
@@ -166,6 +175,7 @@ protected:
   double StretchDamping;
   double Gravity[3];
   double BendingRigidity[2];
+  double ShearRigidity;
   double C3;
   double Wind[3];
   int Pinning;

@@ -9,6 +9,7 @@ add_executable(ClothCoreTests
   TestForceAssembly.cxx
   TestHangingCloth.cxx
   TestParameters.cxx
+  TestShearForce.cxx
   TestStretchForce.cxx)
 target_link_libraries(ClothCoreTests PRIVATE ClothCore GTest::gtest_main OpenMP::OpenMP_CXX)
 gtest_discover_tests(ClothCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)

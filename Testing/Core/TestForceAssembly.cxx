@@ -1,4 +1,5 @@
-// The assembled internal forces on a strained grid (stretch, damping, bending):
+// The assembled internal forces on a strained grid (stretch, damping, bending,
+// shear):
 // minus the numerical gradient of the total energy, and no net force or torque.
 #include "ForceAssembly.h"
 #include "TestUtilities.h"
@@ -24,6 +25,7 @@ TEST(ForceAssembly, GridForceIsMinusGradientOfTotalEnergy)
   // Bending rigidities chosen so that bending forces are comparable to stretch.
   model.bendingRigidityWeft = 2e-3;
   model.bendingRigidityWarp = 5e-3;
+  model.shearRigidity = 40.0; // N/m per rad
   ForceField f;
   computeForces(s, model, 0.0, f);
 
@@ -33,7 +35,7 @@ TEST(ForceAssembly, GridForceIsMinusGradientOfTotalEnergy)
     (*coord[axis])[p] += delta;
     ForceField scratch;
     const ForceSummary e = computeForces(moved, model, 0.0, scratch);
-    return e.stretchEnergy + e.bendingEnergy;
+    return e.stretchEnergy + e.bendingEnergy + e.shearEnergy;
   };
   // Fourth-order central differences; the energy is a sum over all segments, so
   // round-off bounds the absolute accuracy: compare against the largest force.
@@ -65,6 +67,7 @@ TEST(ForceAssembly, InternalForcesHaveNoNetForceOrTorque)
   model.stretchDamping = 3.0; // damping is internal too
   model.bendingRigidityWeft = 2e-3;
   model.bendingRigidityWarp = 5e-3;
+  model.shearRigidity = 40.0; // N/m per rad
   ForceField f;
   computeForces(s, model, 0.0, f);
 

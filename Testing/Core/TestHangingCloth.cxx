@@ -120,6 +120,7 @@ TEST(HangingCloth, EnergyIsConservedWithoutDampingAndDecaysWithIt)
   model.stretchDamping = 0.0;
   model.bendingRigidityWeft = 1e-4; // N m: the hinge energy enters the balance too
   model.bendingRigidityWarp = 2e-4;
+  model.shearRigidity = 5.0; // N/m per rad
   StepControl control;
   control.cfl = 0.1;
   auto totalEnergy = [](const Simulation& sim) {
@@ -139,7 +140,10 @@ TEST(HangingCloth, EnergyIsConservedWithoutDampingAndDecaysWithIt)
   EXPECT_LT(maxDrift, 0.02 * maxKinetic);
 
   // With strong damping the same cloth ends with less energy than it started.
+  // Without shear stiffness, so that the motion is mostly stretching (stretch
+  // damping, by design, leaves rigid swinging alone).
   model.stretchDamping = 20.0;
+  model.shearRigidity = 0.0;
   Simulation damped(scene(17, 1.0 / 16), model, control);
   damped.advanceTo(0.3);
   EXPECT_LT(totalEnergy(damped), e0 - 0.1 * maxKinetic);

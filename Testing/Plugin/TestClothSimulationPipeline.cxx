@@ -128,11 +128,12 @@ void testOutput()
 {
   auto source = smallSource();
   source->SetBendingRigidity(1e-4, 2e-4);
+  source->SetShearRigidity(2.0);
   source->UpdateTimeStep(0.3);
   vtkPolyData* out = source->GetOutput();
   CHECK(out->GetNumberOfPoints() == 17 * 17, "one point per particle");
   CHECK(out->GetNumberOfPolys() == 16 * 16, "one quad per grid cell");
-  for (const char* name : { "Velocity", "Force", "Strain", "Pinned" })
+  for (const char* name : { "Velocity", "Force", "Strain", "ShearAngle", "Pinned" })
   {
     CHECK(out->GetPointData()->GetArray(name) != nullptr, "point array " << name);
   }
@@ -142,10 +143,11 @@ void testOutput()
   }
   CHECK(field(source, "KineticEnergy") > 0.0, "the cloth moves");
   CHECK(field(source, "BendingEnergy") > 0.0, "the sagging cloth bends its yarns");
+  CHECK(field(source, "ShearEnergy") > 0.0, "and shears its weave");
   CHECK(std::abs(field(source, "PotentialEnergy") -
           (field(source, "GravityEnergy") + field(source, "StretchEnergy") +
-            field(source, "BendingEnergy"))) < 1e-12,
-    "PotentialEnergy = gravity + stretch + bending");
+            field(source, "BendingEnergy") + field(source, "ShearEnergy"))) < 1e-12,
+    "PotentialEnergy = gravity + stretch + bending + shear");
   vtkDataArray* pinned = out->GetPointData()->GetArray("Pinned");
   double pinnedCount = 0;
   for (vtkIdType p = 0; p < pinned->GetNumberOfTuples(); ++p)
@@ -171,6 +173,7 @@ void testBadInput()
     { "StretchDamping", [](vtkClothSimulation* s, double v) { s->SetStretchDamping(v); }, true },
     { "Gravity", [](vtkClothSimulation* s, double v) { s->SetGravity(0, std::isnan(v) ? v : INFINITY, 0); }, true },
     { "BendingRigidity", [](vtkClothSimulation* s, double v) { s->SetBendingRigidity(0, v); }, true },
+    { "ShearRigidity", [](vtkClothSimulation* s, double v) { s->SetShearRigidity(v); }, true },
     { "C3", [](vtkClothSimulation* s, double v) { s->SetC3(v); }, true },
     { "Wind", [](vtkClothSimulation* s, double v) { s->SetWind(std::isnan(v) ? v : INFINITY, 0, 0); }, true },
     { "Duration", [](vtkClothSimulation* s, double v) { s->SetDuration(v); }, false },
