@@ -3,7 +3,8 @@
 // warp: south and north), enclosing the angle theta (pi when flat). Its curvature
 // is K = 2 cos(theta/2) / sigma (Figure 3), and with the linear moment law
 // M = B K (B the KES bending rigidity per unit width, N m) the energy of eq. 12
-// over the hinge's sigma x sigma patch is
+// over the hinge's sigma x sigma patch (sigma/2 wide on the edge yarns, where the
+// assembly halves B, as it halves the masses) is
 //   U = sigma^2 B K^2 / 2 = B (1 + cos theta) = B (1 + e1.e2),
 // e1, e2 the unit vectors from the centre to the two ends. Its exact gradient
 // gives the forces; on the end particles they lie in the bending plane,

@@ -100,9 +100,15 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
         auto share = [&](double bound, std::size_t a, std::size_t b) {
           t.omegaSquared += 2.0 * bound / std::min({ m[a], m[p], m[b] });
         };
+        // A weft hinge stands for a strip of cloth sigma wide, half of that on the
+        // first and last row (like the particle masses); likewise a warp hinge on
+        // the first and last column.
+        const double weftShare = (i == 0 || i == ny - 1) ? 0.5 : 1.0;
+        const double warpShare = (j == 0 || j == nx - 1) ? 0.5 : 1.0;
         if (bendWeft > 0.0 && j > 0 && j + 1 < nx)
         {
-          const HingeResponse h = hingeResponse(position(p - 1), centre, position(p + 1), bendWeft, sigma);
+          const HingeResponse h =
+            hingeResponse(position(p - 1), centre, position(p + 1), weftShare * bendWeft, sigma);
           t.weftHinge[0] = h.onFirst;
           t.weftHinge[1] = h.onSecond;
           acc.bendingEnergy += h.energy;
@@ -110,7 +116,8 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
         }
         if (bendWarp > 0.0 && i > 0 && i + 1 < ny)
         {
-          const HingeResponse h = hingeResponse(position(p - row), centre, position(p + row), bendWarp, sigma);
+          const HingeResponse h =
+            hingeResponse(position(p - row), centre, position(p + row), warpShare * bendWarp, sigma);
           t.warpHinge[0] = h.onFirst;
           t.warpHinge[1] = h.onSecond;
           acc.bendingEnergy += h.energy;

@@ -79,6 +79,34 @@ TEST(BendingForce, FlatUnstrainedSheetFeelsNoForce)
   EXPECT_NEAR(summary.bendingEnergy, 0.0, 1e-18);
 }
 
+TEST(BendingForce, CurvedSheetStoresTheContinuumEnergy)
+{
+  // A sheet rolled onto a cylinder of radius R about the z axis: the weft yarns
+  // have curvature 1/R, the warp yarns none. The bending energy must be the
+  // continuum B K^2 / 2 times the area the hinges cover: (nx - 2) sigma along
+  // the weft by the full width (ny - 1) sigma (edge rows count half).
+  const int nx = 9, ny = 5;
+  const double radius = 0.05;
+  ClothState s = fixtures::perturbedSheet(nx, ny, Sigma, 0.0, 1);
+  const double step = 2.0 * std::asin(Sigma / (2.0 * radius));
+  for (int i = 0; i < ny; ++i)
+  {
+    for (int j = 0; j < nx; ++j)
+    {
+      const std::size_t p = s.grid.index(i, j);
+      s.x[p] = radius * std::sin(j * step);
+      s.y[p] = radius * (1.0 - std::cos(j * step));
+    }
+  }
+  ModelParameters model = fixtures::internalOnly(100.0);
+  model.bendingRigidityWeft = B;
+  model.bendingRigidityWarp = 7 * B; // the straight warp yarns store nothing
+  ForceField f;
+  const double energy = computeForces(s, model, 0.0, f).bendingEnergy;
+  const double area = (nx - 2) * Sigma * (ny - 1) * Sigma;
+  EXPECT_NEAR(energy, 0.5 * B / (radius * radius) * area, 1e-12 * energy);
+}
+
 TEST(BendingForce, WeftAndWarpRigiditiesActOnTheirOwnYarns)
 {
   // A sheet folded about the z axis (a crease along the warp) bends only the weft
