@@ -3,6 +3,9 @@
 // (ParaView's vtkXMLPVDWriter, one .vtp per time), and prints, last, one JSON line
 // of figures for scripts and benchmarks.
 #include "vtkClothSimulation.h"
+#include "vtkClothSimulationParameters.h"
+
+#include "CantileverTest.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkDataArray.h"
@@ -33,9 +36,11 @@ namespace
 
 const char* const Usage = R"(usage: clothsim [options]
 
-Simulates the hanging-cloth scene headless and writes a ParaView .pvd time series.
+Simulates a scene headless. hanging (the default) writes a ParaView .pvd time
+series; cantilever runs the virtual cantilever bending test (Peirce, ASTM D1388)
+on a strip clamped at one end and reports its bending length.
 
-  --scene NAME              scene to run: hanging (default)
+  --scene NAME              hanging (default) | cantilever
   --resolution NX NY        particles along x (weft) and z (warp), default 65 65
   --spacing M               rest distance between particles, m (default 0.015625)
   --areal-density KG_M2     fabric weight, kg/m^2 (default 0.2)
@@ -57,6 +62,12 @@ Simulates the hanging-cloth scene headless and writes a ParaView .pvd time serie
   --no-output               simulate without writing files
   --quiet                   no progress lines on stderr
   --help                    this text
+
+cantilever scene (uses --bending-rigidity, --areal-density, --c0, the step
+options and --threads; writes no files):
+  --overhang M              free length of the strip, m (default 2 (B/W)^(1/3),
+                            where the tip droops to about 41.5 degrees)
+  --segments N              particle spacings along the overhang (default 24)
 
 Progress goes to stderr; the last line on stdout is one JSON object with
 particles, steps, simulated_s, wall_s, particle_steps_per_s, max_strain, min_z.
@@ -110,6 +121,9 @@ struct Options
   bool write = true;
   bool quiet = false;
   int threads = 0;
+  bool outputGiven = false;
+  double overhang = 0.0; // cantilever: 0 = 2 (B/W)^(1/3)
+  int segments = 24;     // cantilever resolution
 };
 
 /// Applies the command line to the source; throws UsageError on a bad option.
@@ -136,9 +150,9 @@ Options parse(int argc, char* argv[], vtkClothSimulation* source)
     else if (a == "--scene")
     {
       options.scene = value(a);
-      if (options.scene != "hanging")
+      if (options.scene != "hanging" && options.scene != "cantilever")
       {
-        throw UsageError("unknown scene '" + options.scene + "' (available: hanging)");
+        throw UsageError("unknown scene '" + options.scene + "' (available: hanging, cantilever)");
       }
     }
     else if (a == "--resolution")
@@ -245,10 +259,19 @@ Options parse(int argc, char* argv[], vtkClothSimulation* source)
     {
       options.output = value(a);
       options.write = true;
+      options.outputGiven = true;
     }
     else if (a == "--no-output")
     {
       options.write = false;
+    }
+    else if (a == "--overhang")
+    {
+      options.overhang = parseNumber(a, value(a));
+    }
+    else if (a == "--segments")
+    {
+      options.segments = parseInteger(a, value(a));
     }
     else if (a == "--quiet")
     {
@@ -258,6 +281,14 @@ Options parse(int argc, char* argv[], vtkClothSimulation* source)
     {
       throw UsageError("unknown option '" + a + "' (see --help)");
     }
+  }
+  if (options.scene == "cantilever")
+  {
+    if (options.outputGiven)
+    {
+      throw UsageError("the cantilever scene reports figures and writes no time series: drop --output");
+    }
+    options.write = false;
   }
   if (options.write && options.output.empty())
   {
@@ -344,6 +375,46 @@ void onSourceEvent(vtkObject*, unsigned long event, void* clientData, void* call
   }
 }
 
+/// The virtual cantilever test on the Core, with the source's parameters.
+int runCantilever(const Options& options, vtkClothSimulation* source, int threads)
+{
+  const cloth::ModelParameters model = cloth::modelParameters(source);
+  cloth::CantileverParameters test;
+  test.segments = options.segments;
+  test.overhang = options.overhang;
+  if (test.overhang == 0.0 && model.bendingRigidityWeft > 0.0 && model.arealDensity > 0.0)
+  {
+    test.overhang = 2.0 * std::cbrt(model.bendingRigidityWeft / (model.arealDensity * 9.81));
+  }
+  const auto start = std::chrono::steady_clock::now();
+  cloth::CantileverResult r;
+  try
+  {
+    r = cloth::runCantileverTest(test, model, cloth::stepControl(source));
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "clothsim: error: " << e.what() << "\n";
+    return 1;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "{\"scene\": \"cantilever\", \"overhang_m\": " << jsonNumber(test.overhang)
+            << ", \"segments\": " << test.segments << ", \"threads\": " << threads
+            << ", \"steps\": " << r.steps << ", \"simulated_s\": " << jsonNumber(r.simulatedTime)
+            << ", \"wall_s\": " << jsonNumber(wall)
+            << ", \"tip_angle_deg\": " << jsonNumber(r.tipAngle * 180.0 / M_PI)
+            << ", \"bending_length_m\": " << jsonNumber(r.bendingLength)
+            << ", \"expected_bending_length_m\": " << jsonNumber(r.expectedBendingLength)
+            << ", \"converged\": " << (r.converged ? "true" : "false") << "}" << std::endl;
+  if (!r.converged)
+  {
+    std::cerr << "clothsim: the strip did not settle within " << test.maxSimulatedTime
+              << " s of relaxation\n";
+    return 1;
+  }
+  return 0;
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -364,6 +435,10 @@ int main(int argc, char* argv[])
     omp_set_num_threads(options.threads);
   }
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  if (options.scene == "cantilever")
+  {
+    return runCantilever(options, source, threads);
+  }
 
   ProgressReporter reporter;
   reporter.quiet = options.quiet;

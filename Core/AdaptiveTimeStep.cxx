@@ -24,10 +24,10 @@ double stableTimeStep(const ForceSummary& summary, double spacing, const StepCon
   {
     h = std::min(h, 2.0 * control.cfl / std::sqrt(summary.omegaSquaredMax));
   }
-  if (summary.airDampingRateMax > 0.0)
+  if (summary.dampingRateMax > 0.0)
   {
-    // An explicit drag step is stable for h * rate < 2.
-    h = std::min(h, 2.0 * control.cfl / summary.airDampingRateMax);
+    // An explicit damping step is stable for h * rate < 2.
+    h = std::min(h, 2.0 * control.cfl / summary.dampingRateMax);
   }
   return h;
 }

@@ -4,7 +4,10 @@
 //   stiffness: h * omega_max <= 2 CFL, omega_max the Gershgorin bound of the
 //              stiffest mode; h omega < 2 is the stability limit of the
 //              symplectic Euler step for an oscillator (and the CFL condition of
-//              the wave equation on the grid).
+//              the wave equation on the grid);
+//   damping:   h * gamma_max <= 2 CFL, gamma_max the largest rate |dF/dv| / m
+//              of air drag plus viscous damping, the stability limit of an
+//              explicit damping step.
 // The step never exceeds MaxTimeStep, grows by at most maxGrowth per step, and
 // is then shortened so that an integer number of equal steps lands exactly on
 // the next output time.

@@ -171,7 +171,7 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
       const Vec3 pos{ px[p], py[p], pz[p] };
       const Vec3 vel{ vx[p], vy[p], vz[p] };
       const double mp = m[p];
-      Vec3 force = mp * gravity;
+      Vec3 force = mp * gravity - (mp * model.viscousDamping) * vel;
       double omegaSquared = 0.0;
       double strain = -1.0;
 
@@ -295,8 +295,8 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
     summary.omegaSquaredMax = std::max(summary.omegaSquaredMax, r.omegaSquaredMax);
     summary.speedMax = std::max(summary.speedMax, r.speedMax);
     // |d(|n.U| U)/dU| <= 2 |U| and area / mass = 1 / w for every particle.
-    summary.airDampingRateMax =
-      std::max(summary.airDampingRateMax, 2.0 * c3 * r.airSpeedMax * inverseDensity);
+    summary.dampingRateMax = std::max(
+      summary.dampingRateMax, 2.0 * c3 * r.airSpeedMax * inverseDensity + model.viscousDamping);
     summary.strainMax = std::max(summary.strainMax, r.strainMax);
     summary.stretchEnergy += r.stretchEnergy;
     summary.bendingEnergy += r.bendingEnergy;

@@ -1,7 +1,7 @@
 // Assembly of the per-particle force (section 4, "particle_forces"): gravity, the
 // stretch/compression segments of eq. 6, 7, 18 and their damping (section 4.1),
-// bending (eq. 11-14, 19) and shearing (eq. 15, 17, 20), both elastic so far, and
-// air resistance (eq. 21).
+// bending (eq. 11-14, 19) and shearing (eq. 15, 17, 20), both elastic so far, air
+// resistance (eq. 21), and an optional viscous damping -alpha m v.
 // Assembly gathers: each particle sums the segments to its four neighbours itself,
 // so threads never write the same memory and the result does not depend on the
 // thread count. The same pass measures what the adaptive step needs (stiffness,
@@ -53,7 +53,9 @@ struct ForceSummary
   // within the prediction step.
   double omegaSquaredMax = 0.0;
   double speedMax = 0.0;       // fastest free particle, m/s
-  double airDampingRateMax = 0.0; // largest |dF_air/dv| / m over free particles, 1/s
+  // Largest rate |dF/dv| / m of the velocity-proportional forces (air drag and
+  // viscous damping) over free particles, 1/s.
+  double dampingRateMax = 0.0;
   double strainMax = 0.0;      // largest segment strain, dimensionless
   double stretchEnergy = 0.0;  // sum of S and R over all segments, J
   double bendingEnergy = 0.0;  // sum over all weft and warp hinges, J

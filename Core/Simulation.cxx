@@ -5,19 +5,34 @@
 #include "ExplicitEuler.h"
 #include "HangingScene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace cloth
 {
 
 Simulation::Simulation(
   const SceneParameters& scene, const ModelParameters& model, const StepControl& control)
+  : Simulation(makeHangingCloth(scene, model), model, control)
+{
+}
+
+Simulation::Simulation(ClothState initial, const ModelParameters& model, const StepControl& control)
   : Model(model)
   , Control(control)
-  , State(makeHangingCloth(scene, model))
+  , State(std::move(initial))
 {
+  validate(model);
   validate(control);
+  validateGrid(State.grid);
+  const std::size_t n = State.grid.size();
+  if (State.x.size() != n || State.y.size() != n || State.z.size() != n || State.vx.size() != n ||
+    State.vy.size() != n || State.vz.size() != n || State.mass.size() != n || State.pinned.size() != n)
+  {
+    throw std::invalid_argument("the initial state does not have one entry per particle");
+  }
   evaluateForces(Control.maxStep);
   checkHealthy("in the initial state");
 }

@@ -33,6 +33,10 @@ public:
   /// builds the hanging scene at t = 0.
   Simulation(const SceneParameters& scene, const ModelParameters& model, const StepControl& control);
 
+  /// Starts from a prepared state (another scene's builder): validates the model,
+  /// the step control and the grid, and that there is a mass per particle.
+  Simulation(ClothState initial, const ModelParameters& model, const StepControl& control);
+
   /// Advances from the current time to `time` (s), landing on it exactly. Earlier
   /// times are an error: the front end resets instead. Returns false when the
   /// progress callback asked to stop (state is then at an intermediate step).

@@ -60,6 +60,7 @@ void validate(const ModelParameters& model)
   requirePositive("BendingRigidityWeft", model.bendingRigidityWeft, true);
   requirePositive("BendingRigidityWarp", model.bendingRigidityWarp, true);
   requirePositive("ShearRigidity", model.shearRigidity, true);
+  requirePositive("ViscousDamping", model.viscousDamping, true);
   requirePositive("C3", model.c3, true);
   requireFinite("Wind", model.wind, "m/s");
 }

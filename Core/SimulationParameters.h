@@ -37,6 +37,10 @@ struct ModelParameters
   // Shear rigidity G of the weave (KES G), N/m per radian of shear angle; 0
   // leaves the weave free to shear. Elastic (linear F = G phi) so far.
   double shearRigidity = 0.0;
+  // Mass-proportional viscous damping F = -alpha m v (Rayleigh alpha), 1/s. Not
+  // part of the paper's model (whose damping is the stretch damping and the
+  // hysteresis); used to relax virtual tests to their static shape. 0 = none.
+  double viscousDamping = 0.0;
   double c3 = 0.0;               // C3, air resistance coefficient (eq. 21), kg/m^3; 0 = vacuum
   Vec3 wind{ 0.0, 0.0, 0.0 };    // Wind, velocity of the air, m/s
 };

@@ -1,3 +1,6 @@
 vtk_module_add_module(ClothSimulation::vtkClothSimulation
-  CLASSES vtkClothSimulation)
-vtk_module_link(ClothSimulation::vtkClothSimulation PRIVATE ClothCore)
+  CLASSES vtkClothSimulation
+  SOURCES vtkClothSimulationParameters.cxx
+  NOWRAP_HEADERS vtkClothSimulationParameters.h)
+# Public: vtkClothSimulationParameters.h speaks in Core types (clothsim uses it).
+vtk_module_link(ClothSimulation::vtkClothSimulation PUBLIC ClothCore)

@@ -4,8 +4,8 @@
 // converts the state into a vtkPolyData.
 #include "vtkClothSimulation.h"
 
-#include "HangingScene.h"
 #include "Simulation.h"
+#include "vtkClothSimulationParameters.h"
 
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
@@ -258,25 +258,9 @@ int vtkClothSimulation::RequestData(
                     << " is not available: 0 (Explicit Euler) is the only integrator so far");
       return 0;
     }
-    cloth::SceneParameters scene;
-    scene.nx = this->Resolution[0];
-    scene.ny = this->Resolution[1];
-    scene.spacing = this->Spacing;
-    scene.pinning = static_cast<cloth::Pinning>(this->Pinning);
-    cloth::ModelParameters model;
-    model.arealDensity = this->ArealDensity;
-    model.c0 = this->C0;
-    model.stretchDamping = this->StretchDamping;
-    model.gravity = cloth::Vec3{ this->Gravity[0], this->Gravity[1], this->Gravity[2] };
-    model.bendingRigidityWeft = this->BendingRigidity[0];
-    model.bendingRigidityWarp = this->BendingRigidity[1];
-    model.shearRigidity = this->ShearRigidity;
-    model.c3 = this->C3;
-    model.wind = cloth::Vec3{ this->Wind[0], this->Wind[1], this->Wind[2] };
-    cloth::StepControl control;
-    control.cfl = this->CFL;
-    control.minStep = this->MinTimeStep;
-    control.maxStep = this->MaxTimeStep;
+    const cloth::SceneParameters scene = cloth::sceneParameters(this);
+    const cloth::ModelParameters model = cloth::modelParameters(this);
+    const cloth::StepControl control = cloth::stepControl(this);
     try
     {
       // Built aside and swapped in only when valid: a bad value leaves the cached

@@ -5,6 +5,7 @@ add_executable(ClothCoreTests
   TestAdaptiveTimeStep.cxx
   TestAirResistance.cxx
   TestBendingForce.cxx
+  TestCantilever.cxx
   TestClothGrid.cxx
   TestForceAssembly.cxx
   TestHangingCloth.cxx

@@ -169,6 +169,27 @@ TEST(HangingCloth, CoarseSoftClothStaysStableForSeconds)
   }
 }
 
+TEST(HangingCloth, ViscousDampingDecaysRigidMotionAtItsRate)
+{
+  // A free sheet drifting at 1 m/s in zero gravity: only -alpha m v acts, so
+  // v(t) = exp(-alpha t) (first-order accurate in the step).
+  SceneParameters sc = scene(5, 0.05, Pinning::None);
+  ModelParameters model;
+  model.gravity = Vec3{ 0.0, 0.0, 0.0 };
+  model.viscousDamping = 3.0;
+  ClothState start = makeHangingCloth(sc, model);
+  std::fill(start.vy.begin(), start.vy.end(), 1.0);
+  StepControl control;
+  control.maxStep = 1e-4;
+  Simulation sim(start, model, control);
+  sim.advanceTo(0.5);
+  for (double vy : sim.state().vy)
+  {
+    EXPECT_NEAR(vy, std::exp(-1.5), 1e-3);
+  }
+  EXPECT_NEAR(sim.summary().strainMax, 0.0, 1e-12); // rigid: nothing stretched
+}
+
 TEST(HangingCloth, ResultDoesNotDependOnThreadCount)
 {
   auto run = [](int threads) {

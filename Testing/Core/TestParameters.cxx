@@ -54,6 +54,7 @@ TEST(Parameters, EveryNumericPropertyRejectsBadValues)
     { "BendingRigidityWeft", [](auto&, auto& m, auto&, double v) { m.bendingRigidityWeft = v; }, true },
     { "BendingRigidityWarp", [](auto&, auto& m, auto&, double v) { m.bendingRigidityWarp = v; }, true },
     { "ShearRigidity", [](auto&, auto& m, auto&, double v) { m.shearRigidity = v; }, true },
+    { "ViscousDamping", [](auto&, auto& m, auto&, double v) { m.viscousDamping = v; }, true },
     { "C3", [](auto&, auto& m, auto&, double v) { m.c3 = v; }, true },
     { "Wind", [](auto&, auto& m, auto&, double v) { m.wind.x = std::isnan(v) ? v : std::numeric_limits<double>::infinity(); }, true },
     { "CFL", [](auto&, auto&, auto& c, double v) { c.cfl = v; }, false },

@@ -1,0 +1,45 @@
+// Property -> Core parameter conversion for vtkClothSimulation.
+#include "vtkClothSimulationParameters.h"
+
+#include "vtkClothSimulation.h"
+
+namespace cloth
+{
+
+SceneParameters sceneParameters(vtkClothSimulation* source)
+{
+  SceneParameters scene;
+  scene.nx = source->GetResolution()[0];
+  scene.ny = source->GetResolution()[1];
+  scene.spacing = source->GetSpacing();
+  scene.pinning = static_cast<Pinning>(source->GetPinning());
+  return scene;
+}
+
+ModelParameters modelParameters(vtkClothSimulation* source)
+{
+  ModelParameters model;
+  model.arealDensity = source->GetArealDensity();
+  model.c0 = source->GetC0();
+  model.stretchDamping = source->GetStretchDamping();
+  const double* g = source->GetGravity();
+  model.gravity = Vec3{ g[0], g[1], g[2] };
+  model.bendingRigidityWeft = source->GetBendingRigidity()[0];
+  model.bendingRigidityWarp = source->GetBendingRigidity()[1];
+  model.shearRigidity = source->GetShearRigidity();
+  model.c3 = source->GetC3();
+  const double* w = source->GetWind();
+  model.wind = Vec3{ w[0], w[1], w[2] };
+  return model;
+}
+
+StepControl stepControl(vtkClothSimulation* source)
+{
+  StepControl control;
+  control.cfl = source->GetCFL();
+  control.minStep = source->GetMinTimeStep();
+  control.maxStep = source->GetMaxTimeStep();
+  return control;
+}
+
+} // namespace cloth

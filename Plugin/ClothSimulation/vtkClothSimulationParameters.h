@@ -1,0 +1,19 @@
+// The one place where vtkClothSimulation's properties become ClothCore
+// parameters (SI units on both sides), shared by the source and by clothsim.
+// Not wrapped: it speaks in Core types.
+#ifndef vtkClothSimulationParameters_h
+#define vtkClothSimulationParameters_h
+
+#include "SimulationParameters.h" // Core parameter types
+#include "vtkClothSimulationModule.h" // for export macro
+
+class vtkClothSimulation;
+
+namespace cloth
+{
+VTKCLOTHSIMULATION_EXPORT SceneParameters sceneParameters(vtkClothSimulation* source);
+VTKCLOTHSIMULATION_EXPORT ModelParameters modelParameters(vtkClothSimulation* source);
+VTKCLOTHSIMULATION_EXPORT StepControl stepControl(vtkClothSimulation* source);
+} // namespace cloth
+
+#endif
