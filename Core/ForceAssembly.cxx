@@ -128,7 +128,7 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
         if (shear > 0.0)
         {
           const bool hasEast = j + 1 < nx, hasWest = j > 0, hasNorth = i + 1 < ny, hasSouth = i > 0;
-          // (slot, present, first arm, second arm) in the CentreTerms order.
+          // (present, first arm end, second arm end) in the CentreTerms order.
           const struct
           {
             bool present;
