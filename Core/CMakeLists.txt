@@ -1,8 +1,10 @@
 # ClothCore: the simulator, plain C++17 + Eigen + OpenMP. No VTK or ParaView here.
 add_library(ClothCore
   AdaptiveTimeStep.cxx
+  CantileverScene.cxx
   CantileverTest.cxx
   ClothGrid.cxx
+  ClothState.cxx
   ExplicitEuler.cxx
   ForceAssembly.cxx
   HangingScene.cxx

@@ -1,7 +1,7 @@
 // Virtual cantilever test (Peirce / ASTM D1388) by dynamic relaxation.
 #include "CantileverTest.h"
 
-#include "ClothGrid.h"
+#include "CantileverScene.h"
 #include "Simulation.h"
 
 #include <algorithm>
@@ -11,41 +11,8 @@
 namespace cloth
 {
 
-double peirceBendingLength(double overhang, double tipAngle)
-{
-  return overhang * std::cbrt(std::cos(0.5 * tipAngle) / (8.0 * std::tan(tipAngle)));
-}
-
 namespace
 {
-
-ClothState makeStrip(const CantileverParameters& test, const ModelParameters& model)
-{
-  const double sigma = test.overhang / test.segments;
-  ClothState s;
-  s.grid = ClothGrid{ test.segments + 2, test.rows, sigma }; // two clamped columns
-  validateGrid(s.grid);
-  const std::size_t n = s.grid.size();
-  s.x.resize(n);
-  s.y.resize(n);
-  s.z.assign(n, 0.0);
-  s.vx.assign(n, 0.0);
-  s.vy.assign(n, 0.0);
-  s.vz.assign(n, 0.0);
-  s.mass = particleMasses(s.grid, model.arealDensity);
-  s.pinned.assign(n, 0);
-  for (int i = 0; i < s.grid.ny; ++i)
-  {
-    for (int j = 0; j < s.grid.nx; ++j)
-    {
-      const std::size_t p = s.grid.index(i, j);
-      s.x[p] = (j - 1) * sigma; // the clamp edge (column 1) at x = 0
-      s.y[p] = i * sigma;
-      s.pinned[p] = j < 2;
-    }
-  }
-  return s;
-}
 
 /// Largest out-of-balance force on a free particle relative to its weight.
 double residual(const Simulation& sim, double g)
@@ -62,20 +29,6 @@ double residual(const Simulation& sim, double g)
     }
   }
   return worst;
-}
-
-/// Peirce's angle: below the horizontal, of the chord from the clamp edge to the
-/// tip, averaged over the rows.
-double tipAngle(const ClothState& s)
-{
-  double sum = 0.0;
-  for (int i = 0; i < s.grid.ny; ++i)
-  {
-    const std::size_t edge = s.grid.index(i, 1);
-    const std::size_t tip = s.grid.index(i, s.grid.nx - 1);
-    sum += std::atan2(s.z[edge] - s.z[tip], s.x[tip] - s.x[edge]);
-  }
-  return sum / s.grid.ny;
 }
 
 } // namespace
@@ -107,19 +60,23 @@ CantileverResult runCantileverTest(
   const double l = test.overhang;
   const double omega1 = 3.516 * std::sqrt(model.bendingRigidityWeft / (model.arealDensity * l * l * l * l));
   relaxing.viscousDamping = model.viscousDamping + 2.0 * omega1;
-  Simulation sim(makeStrip(test, relaxing), relaxing, control);
+  SceneParameters strip;
+  strip.kind = SceneKind::Cantilever;
+  strip.nx = test.segments + 2; // two clamped columns
+  strip.ny = test.rows;
+  strip.spacing = test.overhang / test.segments;
+  Simulation sim(strip, relaxing, control);
   CantileverResult result;
-  result.expectedBendingLength =
-    std::cbrt(model.bendingRigidityWeft / (model.arealDensity * -model.gravity.z));
+  result.expectedBendingLength = expectedBendingLength(model);
 
   // Check every twentieth of the first mode's period: settled when the shape no
   // longer moves and every free particle is in balance to 0.1 % of its weight.
   const double checkInterval = 2.0 * M_PI / omega1 / 20.0;
-  double previousAngle = tipAngle(sim.state());
+  double previousAngle = cantileverTipAngle(sim.state());
   while (sim.state().time < test.maxSimulatedTime)
   {
     sim.advanceTo(std::min(test.maxSimulatedTime, sim.state().time + checkInterval));
-    const double angle = tipAngle(sim.state());
+    const double angle = cantileverTipAngle(sim.state());
     if (std::abs(angle - previousAngle) < test.tolerance && residual(sim, -model.gravity.z) < 1e-3)
     {
       result.converged = true;
@@ -127,7 +84,7 @@ CantileverResult runCantileverTest(
     }
     previousAngle = angle;
   }
-  result.tipAngle = tipAngle(sim.state());
+  result.tipAngle = cantileverTipAngle(sim.state());
   result.bendingLength = peirceBendingLength(test.overhang, result.tipAngle);
   result.simulatedTime = sim.state().time;
   result.steps = sim.state().stepCount;

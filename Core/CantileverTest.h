@@ -4,14 +4,15 @@
 // clamp edge to the tip, Peirce's relation gives the bending length
 //   c = l (cos(theta/2) / (8 tan theta))^(1/3),
 // which for an elastic strip is c = (B / W)^(1/3), B the bending rigidity per
-// unit width (N m) and W = w g the weight per unit area (N/m^2). The strip lies
-// along x (the weft, so the weft rigidity is the one measured), z up; its first
-// two columns are pinned, which clamps position and slope at the clamp edge.
+// unit width (N m) and W = w g the weight per unit area (N/m^2). The strip is the
+// cantilever scene (CantileverScene.h): along x, the weft, so the weft rigidity
+// is the one measured.
 // The static shape is found by dynamic relaxation: viscous damping that
 // critically damps the first bending mode (the elastic bending term has no
 // damping of its own; the static shape does not depend on the damping).
 #pragma once
 
+#include "CantileverScene.h"
 #include "SimulationParameters.h"
 
 namespace cloth
@@ -45,7 +46,5 @@ struct CantileverResult
 CantileverResult runCantileverTest(
   const CantileverParameters& test, const ModelParameters& model, const StepControl& control);
 
-/// Peirce's bending length c (m) from the overhang l (m) and the tip angle (rad).
-double peirceBendingLength(double overhang, double tipAngle);
 
 } // namespace cloth

@@ -26,4 +26,9 @@ struct ClothState
   std::size_t size() const { return grid.size(); }
 };
 
+/// A state on `grid` with every particle at the origin, at rest and free, and
+/// the masses of section 3.4 for the areal density (kg/m^2): what each scene
+/// builder starts from before placing and pinning the particles.
+ClothState restingState(const ClothGrid& grid, double arealDensity);
+
 } // namespace cloth

@@ -9,17 +9,7 @@ ClothState makeHangingCloth(const SceneParameters& scene, const ModelParameters&
   validate(scene);
   validate(model);
 
-  ClothState s;
-  s.grid = ClothGrid{ scene.nx, scene.ny, scene.spacing };
-  const std::size_t n = s.grid.size();
-  s.x.resize(n);
-  s.y.assign(n, 0.0);
-  s.z.resize(n);
-  s.vx.assign(n, 0.0);
-  s.vy.assign(n, 0.0);
-  s.vz.assign(n, 0.0);
-  s.mass = particleMasses(s.grid, model.arealDensity);
-  s.pinned.assign(n, 0);
+  ClothState s = restingState(ClothGrid{ scene.nx, scene.ny, scene.spacing }, model.arealDensity);
 
   const double halfWidth = 0.5 * (scene.nx - 1) * scene.spacing;
   for (int i = 0; i < scene.ny; ++i)

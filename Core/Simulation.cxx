@@ -3,6 +3,7 @@
 
 #include "AdaptiveTimeStep.h"
 #include "ExplicitEuler.h"
+#include "CantileverScene.h"
 #include "HangingScene.h"
 
 #include <algorithm>
@@ -15,7 +16,9 @@ namespace cloth
 
 Simulation::Simulation(
   const SceneParameters& scene, const ModelParameters& model, const StepControl& control)
-  : Simulation(makeHangingCloth(scene, model), model, control)
+  : Simulation(scene.kind == SceneKind::Cantilever ? makeCantileverStrip(scene, model)
+                                                  : makeHangingCloth(scene, model),
+      model, control)
 {
 }
 

@@ -30,7 +30,7 @@ class Simulation
 {
 public:
   /// Validates every parameter (std::invalid_argument naming the property) and
-  /// builds the hanging scene at t = 0.
+  /// builds the scene at t = 0.
   Simulation(const SceneParameters& scene, const ModelParameters& model, const StepControl& control);
 
   /// Starts from a prepared state (another scene's builder): validates the model,

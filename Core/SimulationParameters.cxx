@@ -35,6 +35,15 @@ void requirePositive(const char* name, double value, bool zeroAllowed)
 void validate(const SceneParameters& scene)
 {
   validateGrid(ClothGrid{ scene.nx, scene.ny, scene.spacing });
+  if (scene.kind != SceneKind::Hanging && scene.kind != SceneKind::Cantilever)
+  {
+    throw std::invalid_argument("Scene must be 0 (hanging cloth) or 1 (cantilever strip)");
+  }
+  if (scene.kind == SceneKind::Cantilever && scene.nx < 4)
+  {
+    throw std::invalid_argument("Resolution: the cantilever strip needs at least 4 particles "
+                                "along x (2 clamped, 2 free), got " + std::to_string(scene.nx));
+  }
   if (scene.pinning != Pinning::None && scene.pinning != Pinning::TopCorners &&
     scene.pinning != Pinning::TopEdge)
   {

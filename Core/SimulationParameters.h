@@ -16,12 +16,20 @@ enum class Pinning
   TopEdge = 2     // every particle of the top row
 };
 
+/// The scenes a simulation can start from (Scene property).
+enum class SceneKind
+{
+  Hanging = 0,   // a cloth hanging in the x-z plane from its top row (HangingScene.h)
+  Cantilever = 1 // a horizontal strip clamped at one end (CantileverScene.h)
+};
+
 struct SceneParameters
 {
+  SceneKind kind = SceneKind::Hanging;
   int nx = 65;                   // Resolution[0], particles along the weft (x)
-  int ny = 65;                   // Resolution[1], particles along the warp (z)
+  int ny = 65;                   // Resolution[1], particles along the warp (z; y for the strip)
   double spacing = 1.0 / 64.0;   // Spacing, rest distance sigma in m (1 m x 1 m by default)
-  Pinning pinning = Pinning::TopCorners;
+  Pinning pinning = Pinning::TopCorners; // hanging scene only
 };
 
 struct ModelParameters

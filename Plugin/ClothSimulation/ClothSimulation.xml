@@ -13,6 +13,22 @@
         and MaxStrain.
       </Documentation>
 
+      <IntVectorProperty name="Scene" command="SetScene"
+        number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Hanging Cloth" />
+          <Entry value="1" text="Cantilever Strip" />
+        </EnumerationDomain>
+        <Documentation>
+          Hanging Cloth: the cloth hangs in the x-z plane (z up) from its top row, pinned as
+          Pinning says. Cantilever Strip: the virtual cantilever bending test (ASTM D1388,
+          Peirce): a horizontal strip along x clamped by its first two columns, overhang
+          (Resolution[0] - 2) x Spacing; the output adds TipAngle (degrees), BendingLength
+          (Peirce's c, m) and ExpectedBendingLength ((B/W)^(1/3), m), which agree once the
+          strip is at rest (set ViscousDamping to settle it).
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="Resolution" command="SetResolution"
         number_of_elements="2" default_values="65 65">
         <IntRangeDomain name="range" min="2 2" max="2049 2049" />
@@ -79,6 +95,16 @@
           or more; 1 gf/cm/degree = 56.19 N/m per radian). Each of the four quadrant
           angles around a particle stores G sigma^2 phi^2 / 8, phi its departure from
           90 degrees (elastic, F = G phi).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="ViscousDamping" label="Viscous Damping" command="SetViscousDamping"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1000" />
+        <Documentation>
+          Mass-proportional viscous damping: every particle feels -alpha m v, alpha in 1/s
+          (0 or more). Not part of the paper's model; it settles a strip or a drape to its
+          static shape (about twice the lowest vibration frequency damps it critically).
         </Documentation>
       </DoubleVectorProperty>
 
@@ -195,6 +221,7 @@
       </Hints>
 
       <PropertyGroup label="Cloth">
+        <Property name="Scene" />
         <Property name="Resolution" />
         <Property name="Spacing" />
         <Property name="Pinning" />
@@ -205,6 +232,7 @@
         <Property name="StretchDamping" />
         <Property name="BendingRigidity" />
         <Property name="ShearRigidity" />
+        <Property name="ViscousDamping" />
       </PropertyGroup>
       <PropertyGroup label="Environment">
         <Property name="Gravity" />

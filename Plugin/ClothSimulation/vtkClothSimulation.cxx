@@ -4,6 +4,7 @@
 // converts the state into a vtkPolyData.
 #include "vtkClothSimulation.h"
 
+#include "CantileverScene.h"
 #include "Simulation.h"
 #include "vtkClothSimulationParameters.h"
 
@@ -13,6 +14,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -63,7 +65,7 @@ vtkSmartPointer<vtkDoubleArray> vectorArray(
 }
 
 /// The cloth as a quad mesh with its per-particle and global results.
-void fillOutput(const cloth::Simulation& sim, vtkPolyData* output)
+void fillOutput(const cloth::Simulation& sim, bool cantilever, vtkPolyData* output)
 {
   const cloth::ClothState& s = sim.state();
   const cloth::ForceField& f = sim.forces();
@@ -131,12 +133,21 @@ void fillOutput(const cloth::Simulation& sim, vtkPolyData* output)
   addScalar(fd, "ShearEnergy", summary.shearEnergy);
   addScalar(fd, "GravityEnergy", summary.gravityEnergy);
   addScalar(fd, "MaxStrain", summary.strainMax);
+  if (cantilever)
+  {
+    // Peirce's reading of the droop; meaningful once the strip is at rest.
+    const double angle = cloth::cantileverTipAngle(s);
+    addScalar(fd, "TipAngle", angle * 180.0 / vtkMath::Pi());
+    addScalar(fd, "BendingLength", cloth::peirceBendingLength((s.grid.nx - 2) * s.grid.spacing, angle));
+    addScalar(fd, "ExpectedBendingLength", cloth::expectedBendingLength(sim.model()));
+  }
 }
 
 } // namespace
 
 vtkClothSimulation::vtkClothSimulation()
-  : Resolution{ 65, 65 }
+  : Scene(SCENE_HANGING)
+  , Resolution{ 65, 65 }
   , Spacing(1.0 / 64.0)
   , ArealDensity(0.2)
   , C0(1000.0)
@@ -144,6 +155,7 @@ vtkClothSimulation::vtkClothSimulation()
   , Gravity{ 0.0, 0.0, -9.81 }
   , BendingRigidity{ 0.0, 0.0 }
   , ShearRigidity(0.0)
+  , ViscousDamping(0.0)
   , C3(0.0)
   , Wind{ 0.0, 0.0, 0.0 }
   , Pinning(PIN_TOP_CORNERS)
@@ -293,7 +305,7 @@ int vtkClothSimulation::RequestData(
   }
   this->StepsComputed += sim.state().stepCount - stepsBefore;
 
-  fillOutput(sim, output);
+  fillOutput(sim, this->Scene == SCENE_CANTILEVER, output);
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), sim.state().time);
   return 1;
 }
@@ -301,6 +313,7 @@ int vtkClothSimulation::RequestData(
 void vtkClothSimulation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Scene: " << this->Scene << "\n";
   os << indent << "Resolution: " << this->Resolution[0] << " " << this->Resolution[1] << "\n";
   os << indent << "Spacing: " << this->Spacing << " m\n";
   os << indent << "ArealDensity: " << this->ArealDensity << " kg/m^2\n";
@@ -311,6 +324,7 @@ void vtkClothSimulation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BendingRigidity: " << this->BendingRigidity[0] << " "
      << this->BendingRigidity[1] << " N m\n";
   os << indent << "ShearRigidity: " << this->ShearRigidity << " N/m/rad\n";
+  os << indent << "ViscousDamping: " << this->ViscousDamping << " 1/s\n";
   os << indent << "C3: " << this->C3 << " kg/m^3\n";
   os << indent << "Wind: " << this->Wind[0] << " " << this->Wind[1] << " " << this->Wind[2]
      << " m/s\n";

@@ -34,6 +34,13 @@ public:
   vtkTypeMacro(vtkClothSimulation, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// Scene choices (values of the Scene property).
+  enum SceneType
+  {
+    SCENE_HANGING = 0,   // the cloth hangs in the x-z plane from its top row
+    SCENE_CANTILEVER = 1 // a horizontal strip clamped at x = 0 (ASTM D1388)
+  };
+
   /// Pinning choices (values of the Pinning property).
   enum PinningMode
   {
@@ -49,7 +56,16 @@ public:
   };
 
   ///@{
-  /// Particles along the weft (x) and the warp (z); each >= 2. Default 65 x 65.
+  /// SCENE_HANGING (default) or SCENE_CANTILEVER: a strip along x clamped by its
+  /// first two columns (overhang (Resolution[0] - 2) Spacing), for which the
+  /// output adds TipAngle (degrees), BendingLength and ExpectedBendingLength (m).
+  vtkSetMacro(Scene, int);
+  vtkGetMacro(Scene, int);
+  ///@}
+
+  ///@{
+  /// Particles along the weft (x) and the warp (z; y for the strip); each >= 2.
+  /// Default 65 x 65.
   vtkSetVector2Macro(Resolution, int);
   vtkGetVector2Macro(Resolution, int);
   ///@}
@@ -99,6 +115,13 @@ public:
   /// = 56.19 N/m per radian). Elastic: F = G phi. Default 0.
   vtkSetMacro(ShearRigidity, double);
   vtkGetMacro(ShearRigidity, double);
+  ///@}
+
+  ///@{
+  /// Mass-proportional viscous damping -alpha m v, 1/s (>= 0). Not in the paper's
+  /// model; settles a strip or a drape to its static shape. Default 0.
+  vtkSetMacro(ViscousDamping, double);
+  vtkGetMacro(ViscousDamping, double);
   ///@}
 
   ///@{
@@ -168,6 +191,7 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  int Scene;
   int Resolution[2];
   double Spacing;
   double ArealDensity;
@@ -176,6 +200,7 @@ protected:
   double Gravity[3];
   double BendingRigidity[2];
   double ShearRigidity;
+  double ViscousDamping;
   double C3;
   double Wind[3];
   int Pinning;

@@ -9,6 +9,7 @@ namespace cloth
 SceneParameters sceneParameters(vtkClothSimulation* source)
 {
   SceneParameters scene;
+  scene.kind = static_cast<SceneKind>(source->GetScene());
   scene.nx = source->GetResolution()[0];
   scene.ny = source->GetResolution()[1];
   scene.spacing = source->GetSpacing();
@@ -27,6 +28,7 @@ ModelParameters modelParameters(vtkClothSimulation* source)
   model.bendingRigidityWeft = source->GetBendingRigidity()[0];
   model.bendingRigidityWarp = source->GetBendingRigidity()[1];
   model.shearRigidity = source->GetShearRigidity();
+  model.viscousDamping = source->GetViscousDamping();
   model.c3 = source->GetC3();
   const double* w = source->GetWind();
   model.wind = Vec3{ w[0], w[1], w[2] };

@@ -174,6 +174,8 @@ void testBadInput()
     { "Gravity", [](vtkClothSimulation* s, double v) { s->SetGravity(0, std::isnan(v) ? v : INFINITY, 0); }, true },
     { "BendingRigidity", [](vtkClothSimulation* s, double v) { s->SetBendingRigidity(0, v); }, true },
     { "ShearRigidity", [](vtkClothSimulation* s, double v) { s->SetShearRigidity(v); }, true },
+    { "ViscousDamping", [](vtkClothSimulation* s, double v) { s->SetViscousDamping(v); }, true },
+    { "Scene", [](vtkClothSimulation* s, double v) { s->SetScene(std::isnan(v) ? 7 : static_cast<int>(v) - 1); }, true },
     { "C3", [](vtkClothSimulation* s, double v) { s->SetC3(v); }, true },
     { "Wind", [](vtkClothSimulation* s, double v) { s->SetWind(std::isnan(v) ? v : INFINITY, 0, 0); }, true },
     { "Duration", [](vtkClothSimulation* s, double v) { s->SetDuration(v); }, false },
@@ -213,12 +215,43 @@ void testBadInput()
   CHECK(source->GetCachedTime() == 0.0, "the cached state is rolled back to the last good time");
 }
 
+void testCantileverScene()
+{
+  // The strip of the virtual cantilever test, settled by viscous damping: its
+  // Peirce bending length matches (B/W)^(1/3) (Core tests check the relaxation
+  // in detail; here the scene and its field data through the pipeline).
+  const double rigidity = 2e-5, density = 0.2; // N m, kg/m^2
+  const double expected = std::cbrt(rigidity / (density * 9.81));
+  const int segments = 16;
+  auto source = vtkSmartPointer<vtkClothSimulation>::New();
+  source->SetScene(vtkClothSimulation::SCENE_CANTILEVER);
+  source->SetResolution(segments + 2, 3);
+  source->SetSpacing(2.0 * expected / segments);
+  source->SetArealDensity(density);
+  source->SetBendingRigidity(rigidity, rigidity);
+  const double l = 2.0 * expected;
+  source->SetViscousDamping(2.0 * 3.516 * std::sqrt(rigidity / (density * l * l * l * l)));
+  source->SetDuration(1.0);
+  source->SetOutputInterval(0.5);
+  source->UpdateTimeStep(1.0);
+  CHECK(std::abs(field(source, "ExpectedBendingLength") - expected) < 1e-12, "expected c");
+  const double c = field(source, "BendingLength");
+  CHECK(std::abs(c / expected - 1.0) < 0.10, "cantilever bending length " << c << " m vs " << expected);
+  CHECK(field(source, "TipAngle") > 35.0 && field(source, "TipAngle") < 50.0,
+    "the tip droops to about 41.5 degrees, got " << field(source, "TipAngle"));
+  vtkPolyData* out = source->GetOutput();
+  double clamp[3];
+  out->GetPoint(1, clamp); // row 0, column 1: the clamp edge
+  CHECK(clamp[0] == 0.0 && clamp[2] == 0.0, "the clamp edge stays at the origin");
+}
+
 } // namespace
 
 int TestClothSimulationPipeline(int, char*[])
 {
   testTimeSteps();
   testOutput();
+  testCantileverScene();
   testBadInput();
   std::cout << (failures == 0 ? "all checks passed" : "checks failed: ") << (failures ? std::to_string(failures) : "") << "\n";
   return failures == 0 ? 0 : 1;

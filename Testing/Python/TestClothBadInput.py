@@ -10,7 +10,7 @@ checks = support.Checks()
 
 NAN = float("nan")
 # property -> (good value, bad values); zero is legal for StretchDamping,
-# BendingRigidity, ShearRigidity, C3, Gravity and Wind.
+# BendingRigidity, ShearRigidity, ViscousDamping, C3, Gravity and Wind.
 cases = {
     "Spacing": (1.0 / 16, [NAN, -1.0, 0.0]),
     "ArealDensity": (0.2, [NAN, -1.0, 0.0]),
@@ -24,6 +24,8 @@ cases = {
     "Gravity": ([0.0, 0.0, -9.81], [[0.0, 0.0, NAN], [0.0, float("inf"), 0.0]]),
     "BendingRigidity": ([0.0, 0.0], [[NAN, 0.0], [0.0, -1.0]]),
     "ShearRigidity": (0.0, [NAN, -1.0]),
+    "ViscousDamping": (0.0, [NAN, -1.0]),
+    "Scene": (0, [5, -1]),
     "C3": (0.0, [NAN, -1.0]),
     "Wind": ([0.0, 0.0, 0.0], [[NAN, 0.0, 0.0], [0.0, 0.0, float("-inf")]]),
     "Resolution": ([17, 17], [[1, 1], [0, 5], [-3, 17]]),
