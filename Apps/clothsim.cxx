@@ -43,6 +43,9 @@ on a strip clamped at one end and reports its bending length.
   --scene NAME              hanging (default) | cantilever
   --resolution NX NY        particles along x (weft) and z (warp), default 65 65
   --spacing M               rest distance between particles, m (default 0.015625)
+  --material FILE.kes       KES material file (Data/materials/): its W, B, G and
+                            C0 replace --areal-density, --bending-rigidity,
+                            --shear-rigidity and --c0
   --areal-density KG_M2     fabric weight, kg/m^2 (default 0.2)
   --c0 J                    stretch/compression energy scale C0, J (default 1000)
   --stretch-damping RATE    stretch damping rate, 1/s (default 0.9)
@@ -160,6 +163,10 @@ Options parse(int argc, char* argv[], vtkClothSimulation* source)
       const int nx = parseInteger(a, value(a));
       const int ny = parseInteger(a, value(a));
       source->SetResolution(nx, ny);
+    }
+    else if (a == "--material")
+    {
+      source->SetMaterialFile(value(a).c_str());
     }
     else if (a == "--spacing")
     {

@@ -8,6 +8,7 @@ add_library(ClothCore
   ExplicitEuler.cxx
   ForceAssembly.cxx
   HangingScene.cxx
+  Material.cxx
   Simulation.cxx
   SimulationParameters.cxx)
 target_include_directories(ClothCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

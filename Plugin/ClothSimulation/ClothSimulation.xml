@@ -47,6 +47,21 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <StringVectorProperty name="MaterialFile" label="Material File" command="SetMaterialFile"
+        number_of_elements="1" default_values="">
+        <FileListDomain name="files" />
+        <Hints>
+          <FileChooser extensions="kes" file_description="KES material files" />
+        </Hints>
+        <Documentation>
+          Optional KES material file (the project ships Data/materials/cotton.kes, wool.kes
+          and wool-polyester.kes). When set, the file's areal weight W, bending rigidities
+          B (warp, weft), shear rigidity G (mean of warp and weft) and C0 (if given) are
+          used instead of Areal Density, Bending Rigidity, Shear Rigidity and C0 below. A
+          malformed file is reported with its name and line.
+        </Documentation>
+      </StringVectorProperty>
+
       <DoubleVectorProperty name="ArealDensity" label="Areal Density" command="SetArealDensity"
         number_of_elements="1" default_values="0.2">
         <DoubleRangeDomain name="range" min="0.01" max="2" />
@@ -227,6 +242,7 @@
         <Property name="Pinning" />
       </PropertyGroup>
       <PropertyGroup label="Fabric">
+        <Property name="MaterialFile" />
         <Property name="ArealDensity" />
         <Property name="C0" />
         <Property name="StretchDamping" />

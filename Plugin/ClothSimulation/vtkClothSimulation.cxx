@@ -156,6 +156,7 @@ vtkClothSimulation::vtkClothSimulation()
   , BendingRigidity{ 0.0, 0.0 }
   , ShearRigidity(0.0)
   , ViscousDamping(0.0)
+  , MaterialFile(nullptr)
   , C3(0.0)
   , Wind{ 0.0, 0.0, 0.0 }
   , Pinning(PIN_TOP_CORNERS)
@@ -173,6 +174,7 @@ vtkClothSimulation::vtkClothSimulation()
 
 vtkClothSimulation::~vtkClothSimulation()
 {
+  this->SetMaterialFile(nullptr);
   delete this->Internals;
 }
 
@@ -270,13 +272,13 @@ int vtkClothSimulation::RequestData(
                     << " is not available: 0 (Explicit Euler) is the only integrator so far");
       return 0;
     }
-    const cloth::SceneParameters scene = cloth::sceneParameters(this);
-    const cloth::ModelParameters model = cloth::modelParameters(this);
-    const cloth::StepControl control = cloth::stepControl(this);
     try
     {
-      // Built aside and swapped in only when valid: a bad value leaves the cached
-      // simulation as it was.
+      // Built aside and swapped in only when valid: a bad value (or material
+      // file) leaves the cached simulation as it was.
+      const cloth::SceneParameters scene = cloth::sceneParameters(this);
+      const cloth::ModelParameters model = cloth::modelParameters(this);
+      const cloth::StepControl control = cloth::stepControl(this);
       auto rebuilt = std::make_unique<cloth::Simulation>(scene, model, control);
       internals.Simulation = std::move(rebuilt);
       internals.BuildTime.Modified();
@@ -324,6 +326,7 @@ void vtkClothSimulation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BendingRigidity: " << this->BendingRigidity[0] << " "
      << this->BendingRigidity[1] << " N m\n";
   os << indent << "ShearRigidity: " << this->ShearRigidity << " N/m/rad\n";
+  os << indent << "MaterialFile: " << (this->MaterialFile ? this->MaterialFile : "(none)") << "\n";
   os << indent << "ViscousDamping: " << this->ViscousDamping << " 1/s\n";
   os << indent << "C3: " << this->C3 << " kg/m^3\n";
   os << indent << "Wind: " << this->Wind[0] << " " << this->Wind[1] << " " << this->Wind[2]

@@ -118,6 +118,15 @@ public:
   ///@}
 
   ///@{
+  /// A KES material file (Data/materials/*.kes, format in Core/Material.h). When
+  /// set, its areal weight, bending rigidities, shear rigidity (mean of warp and
+  /// weft) and C0 (if given) replace ArealDensity, BendingRigidity, ShearRigidity
+  /// and C0. Empty or null: use those properties. Default null.
+  vtkSetStringMacro(MaterialFile);
+  vtkGetStringMacro(MaterialFile);
+  ///@}
+
+  ///@{
   /// Mass-proportional viscous damping -alpha m v, 1/s (>= 0). Not in the paper's
   /// model; settles a strip or a drape to its static shape. Default 0.
   vtkSetMacro(ViscousDamping, double);
@@ -201,6 +210,7 @@ protected:
   double BendingRigidity[2];
   double ShearRigidity;
   double ViscousDamping;
+  char* MaterialFile;
   double C3;
   double Wind[3];
   int Pinning;

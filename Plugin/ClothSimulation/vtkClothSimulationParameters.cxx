@@ -1,7 +1,11 @@
 // Property -> Core parameter conversion for vtkClothSimulation.
 #include "vtkClothSimulationParameters.h"
 
+#include "Material.h"
 #include "vtkClothSimulation.h"
+
+#include <stdexcept>
+#include <string>
 
 namespace cloth
 {
@@ -32,6 +36,18 @@ ModelParameters modelParameters(vtkClothSimulation* source)
   model.c3 = source->GetC3();
   const double* w = source->GetWind();
   model.wind = Vec3{ w[0], w[1], w[2] };
+  const char* file = source->GetMaterialFile();
+  if (file && *file)
+  {
+    try
+    {
+      applyMaterial(readMaterialFile(file), model);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw std::invalid_argument(std::string("MaterialFile: ") + e.what());
+    }
+  }
   return model;
 }
 

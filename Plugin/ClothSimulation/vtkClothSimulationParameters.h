@@ -12,6 +12,7 @@ class vtkClothSimulation;
 namespace cloth
 {
 VTKCLOTHSIMULATION_EXPORT SceneParameters sceneParameters(vtkClothSimulation* source);
+/// Throws std::invalid_argument when the MaterialFile cannot be read.
 VTKCLOTHSIMULATION_EXPORT ModelParameters modelParameters(vtkClothSimulation* source);
 VTKCLOTHSIMULATION_EXPORT StepControl stepControl(vtkClothSimulation* source);
 } // namespace cloth

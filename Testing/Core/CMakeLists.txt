@@ -9,8 +9,10 @@ add_executable(ClothCoreTests
   TestClothGrid.cxx
   TestForceAssembly.cxx
   TestHangingCloth.cxx
+  TestMaterial.cxx
   TestParameters.cxx
   TestShearForce.cxx
   TestStretchForce.cxx)
 target_link_libraries(ClothCoreTests PRIVATE ClothCore GTest::gtest_main OpenMP::OpenMP_CXX)
+target_compile_definitions(ClothCoreTests PRIVATE "CLOTH_DATA_DIR=\"${CMAKE_SOURCE_DIR}/Data\"")
 gtest_discover_tests(ClothCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)

@@ -2,6 +2,7 @@
 # tests need an X display: ctest is run under xvfb-run -a (see README).
 add_executable(TestClothSimulationPipeline TestClothSimulationPipeline.cxx)
 target_link_libraries(TestClothSimulationPipeline PRIVATE ClothSimulation::vtkClothSimulation)
+target_compile_definitions(TestClothSimulationPipeline PRIVATE "CLOTH_DATA_DIR=\"${CMAKE_SOURCE_DIR}/Data\"")
 add_test(NAME Plugin.ClothSimulationPipeline COMMAND TestClothSimulationPipeline)
 
 add_executable(TestClothSimulationImage TestClothSimulationImage.cxx)

@@ -215,6 +215,30 @@ void testBadInput()
   CHECK(source->GetCachedTime() == 0.0, "the cached state is rolled back to the last good time");
 }
 
+void testMaterialFile()
+{
+  // A material file stands in for the fabric properties: the same numbers typed
+  // into the properties give the same simulation, step for step.
+  const std::string cotton = std::string(CLOTH_DATA_DIR) + "/materials/cotton.kes";
+  auto fromFile = smallSource();
+  fromFile->SetMaterialFile(cotton.c_str());
+  fromFile->UpdateTimeStep(0.2);
+  auto typed = smallSource();
+  typed->SetArealDensity(0.12);                        // W = 12 mg/cm^2
+  typed->SetBendingRigidity(0.2 * 9.80665e-5, 0.2 * 9.80665e-5); // B = 0.2 gf cm^2/cm
+  typed->SetShearRigidity(1.5 * 0.980665 * 180.0 / 3.14159265358979323846); // G = 1.5 gf/cm/deg
+  typed->UpdateTimeStep(0.2);
+  CHECK(field(fromFile, "StepCount") == field(typed, "StepCount"), "same steps from file and properties");
+  CHECK(std::abs(fromFile->GetOutput()->GetBounds()[4] - typed->GetOutput()->GetBounds()[4]) < 1e-12,
+    "same shape from file and properties");
+
+  auto missing = smallSource();
+  ErrorLog log(missing);
+  missing->SetMaterialFile("/nonexistent/fabric.kes");
+  missing->UpdateTimeStep(0.1);
+  CHECK(log.contains("MaterialFile: /nonexistent/fabric.kes: cannot open"), "a missing file is named");
+}
+
 void testCantileverScene()
 {
   // The strip of the virtual cantilever test, settled by viscous damping: its
@@ -252,6 +276,7 @@ int TestClothSimulationPipeline(int, char*[])
   testTimeSteps();
   testOutput();
   testCantileverScene();
+  testMaterialFile();
   testBadInput();
   std::cout << (failures == 0 ? "all checks passed" : "checks failed: ") << (failures ? std::to_string(failures) : "") << "\n";
   return failures == 0 ? 0 : 1;

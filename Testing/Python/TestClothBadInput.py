@@ -29,6 +29,7 @@ cases = {
     "C3": (0.0, [NAN, -1.0]),
     "Wind": ([0.0, 0.0, 0.0], [[NAN, 0.0, 0.0], [0.0, 0.0, float("-inf")]]),
     "Resolution": ([17, 17], [[1, 1], [0, 5], [-3, 17]]),
+    "MaterialFile": ("", ["/nonexistent/fabric.kes"]),
 }
 
 cloth = ClothSimulation(Resolution=[17, 17], Spacing=1.0 / 16, Duration=0.2, OutputInterval=0.1)
@@ -41,6 +42,20 @@ for name, (good, bad_values) in cases.items():
         checks.check(name in errors.text, "%s = %r: no error naming it (got %r)" % (name, bad, errors.text[:200]))
         checks.check(points == 0, "%s = %r: output should be empty, has %d points" % (name, bad, points))
         cloth.SetPropertyWithName(name, good)
+
+# A malformed material file: the error names the property, the file and the line.
+import os
+import tempfile
+
+with tempfile.NamedTemporaryFile("w", suffix=".kes", delete=False) as f:
+    f.write("name = broken\nW = 20 furlongs\n")
+with support.CapturedErrors() as errors:
+    cloth.MaterialFile = f.name
+    cloth.UpdatePipeline(0.1)
+os.unlink(f.name)
+checks.check("MaterialFile: %s:2: unit 'furlongs' is not a unit of W" % f.name in errors.text,
+             "malformed material file: %r" % errors.text[:300])
+cloth.MaterialFile = ""
 
 # Fixed again: the source simulates normally.
 with support.CapturedErrors() as errors:
