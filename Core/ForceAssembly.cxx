@@ -74,6 +74,8 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
   const double bendWarp = model.bendingRigidityWarp;
   const double shear = model.shearRigidity;
   double* shearAngleOut = out.shearAngle.data();
+  double* weftCurvatureOut = out.weftCurvature.data();
+  double* warpCurvatureOut = out.warpCurvature.data();
   const auto position = [&](std::size_t q) { return Vec3{ px[q], py[q], pz[q] }; };
 
   // Per-row partial sums, added in row order afterwards: the energies come out
@@ -103,6 +105,7 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
         // A weft hinge stands for a strip of cloth sigma wide, half of that on the
         // first and last row (like the particle masses); likewise a warp hinge on
         // the first and last column.
+        double weftCurvature = 0.0, warpCurvature = 0.0;
         const double weftShare = (i == 0 || i == ny - 1) ? 0.5 : 1.0;
         const double warpShare = (j == 0 || j == nx - 1) ? 0.5 : 1.0;
         if (bendWeft > 0.0 && j > 0 && j + 1 < nx)
@@ -111,6 +114,7 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
             hingeResponse(position(p - 1), centre, position(p + 1), weftShare * bendWeft, sigma);
           t.weftHinge[0] = h.onFirst;
           t.weftHinge[1] = h.onSecond;
+          weftCurvature = h.curvature;
           acc.bendingEnergy += h.energy;
           share(h.stiffnessBound, p - 1, p + 1);
         }
@@ -120,6 +124,7 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
             hingeResponse(position(p - row), centre, position(p + row), warpShare * bendWarp, sigma);
           t.warpHinge[0] = h.onFirst;
           t.warpHinge[1] = h.onSecond;
+          warpCurvature = h.curvature;
           acc.bendingEnergy += h.energy;
           share(h.stiffnessBound, p - row, p + row);
         }
@@ -152,6 +157,8 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
           }
         }
         shearAngleOut[p] = quadrants > 0 ? angleSum / quadrants : 0.0;
+        weftCurvatureOut[p] = weftCurvature;
+        warpCurvatureOut[p] = warpCurvature;
         terms[p] = t;
       }
     }
@@ -159,6 +166,8 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
   else
   {
     std::fill(out.shearAngle.begin(), out.shearAngle.end(), 0.0);
+    std::fill(out.weftCurvature.begin(), out.weftCurvature.end(), 0.0);
+    std::fill(out.warpCurvature.begin(), out.warpCurvature.end(), 0.0);
   }
 
 #pragma omp parallel for schedule(static)

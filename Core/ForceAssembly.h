@@ -33,6 +33,9 @@ struct ForceField
   std::vector<double> fx, fy, fz; // total force per particle, N
   std::vector<double> strain;     // per particle: largest (r - sigma)/sigma of its segments
   std::vector<double> shearAngle; // per particle: mean |phi| of its quadrants, rad
+  // per particle: curvature K = 2 cos(theta/2) / sigma of its weft and warp
+  // hinges, 1/m (0 at the ends of a yarn, and when that rigidity is 0)
+  std::vector<double> weftCurvature, warpCurvature;
   std::vector<CentreTerms> centreTerms; // workspace of the assembly
 
   void resize(std::size_t n)
@@ -43,6 +46,8 @@ struct ForceField
     fz.assign(n, 0.0);
     strain.assign(n, 0.0);
     shearAngle.assign(n, 0.0);
+    weftCurvature.assign(n, 0.0);
+    warpCurvature.assign(n, 0.0);
   }
 };
 

@@ -8,7 +8,7 @@
         Playing forward advances the cached simulation incrementally; stepping back in
         time or changing any property restarts it from t = 0. SI units throughout
         (m, kg, s, N, J). Output: a quad mesh with point arrays Velocity (m/s), Force (N),
-        Strain, ShearAngle and Pinned, and field data SimulationTime, StepCount, TimeStep,
+        Strain, Curvature (weft, warp; 1/m), ShearAngle and Pinned, and field data SimulationTime, StepCount, TimeStep,
         KineticEnergy, PotentialEnergy, StretchEnergy, BendingEnergy, ShearEnergy, GravityEnergy
         and MaxStrain.
       </Documentation>

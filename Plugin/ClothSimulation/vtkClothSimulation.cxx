@@ -107,6 +107,18 @@ void fillOutput(const cloth::Simulation& sim, bool cantilever, vtkPolyData* outp
   std::copy(f.strain.begin(), f.strain.end(), strain->GetPointer(0));
   pd->AddArray(strain);
   pd->SetActiveScalars("Strain");
+  vtkNew<vtkDoubleArray> curvature;
+  curvature->SetName("Curvature");
+  curvature->SetNumberOfComponents(2);
+  curvature->SetComponentName(0, "Weft");
+  curvature->SetComponentName(1, "Warp");
+  curvature->SetNumberOfTuples(n);
+  for (vtkIdType p = 0; p < n; ++p)
+  {
+    curvature->SetTypedComponent(p, 0, f.weftCurvature[p]);
+    curvature->SetTypedComponent(p, 1, f.warpCurvature[p]);
+  }
+  pd->AddArray(curvature);
   vtkNew<vtkDoubleArray> shearAngle;
   shearAngle->SetName("ShearAngle");
   shearAngle->SetNumberOfTuples(n);

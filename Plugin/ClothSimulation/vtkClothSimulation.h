@@ -10,7 +10,8 @@
  *
  * Output: the cloth as a quad mesh (one point per particle) with point arrays
  * Velocity (m/s), Force (N), Strain (largest (r - sigma)/sigma of the particle's
- * segments), ShearAngle (mean |phi| of its quadrants, rad) and Pinned, and field
+ * segments), Curvature (weft, warp: K = 2 cos(theta/2) / sigma of its hinges,
+ * 1/m), ShearAngle (mean |phi| of its quadrants, rad) and Pinned, and field
  * data SimulationTime (s), StepCount (steps since
  * t = 0), TimeStep (last dt, s), KineticEnergy, PotentialEnergy (gravity +
  * stretch + bending + shear), StretchEnergy, BendingEnergy, ShearEnergy and

@@ -105,6 +105,18 @@ TEST(BendingForce, CurvedSheetStoresTheContinuumEnergy)
   const double energy = computeForces(s, model, 0.0, f).bendingEnergy;
   const double area = (nx - 2) * Sigma * (ny - 1) * Sigma;
   EXPECT_NEAR(energy, 0.5 * B / (radius * radius) * area, 1e-12 * energy);
+  // The reported curvature: 1/R inside the weft yarns, 0 at their ends; the
+  // warp yarns stay straight.
+  for (int i = 0; i < ny; ++i)
+  {
+    for (int j = 0; j < nx; ++j)
+    {
+      const std::size_t p = s.grid.index(i, j);
+      const bool inside = j > 0 && j + 1 < nx;
+      EXPECT_NEAR(f.weftCurvature[p], inside ? 1.0 / radius : 0.0, 1e-9 / radius);
+      EXPECT_NEAR(f.warpCurvature[p], 0.0, 1e-6);
+    }
+  }
 }
 
 TEST(BendingForce, WeftAndWarpRigiditiesActOnTheirOwnYarns)

@@ -133,7 +133,7 @@ void testOutput()
   vtkPolyData* out = source->GetOutput();
   CHECK(out->GetNumberOfPoints() == 17 * 17, "one point per particle");
   CHECK(out->GetNumberOfPolys() == 16 * 16, "one quad per grid cell");
-  for (const char* name : { "Velocity", "Force", "Strain", "ShearAngle", "Pinned" })
+  for (const char* name : { "Velocity", "Force", "Strain", "Curvature", "ShearAngle", "Pinned" })
   {
     CHECK(out->GetPointData()->GetArray(name) != nullptr, "point array " << name);
   }
