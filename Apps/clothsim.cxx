@@ -43,14 +43,16 @@ on a strip clamped at one end and reports its bending length.
   --scene NAME              hanging (default) | cantilever
   --resolution NX NY        particles along x (weft) and z (warp), default 65 65
   --spacing M               rest distance between particles, m (default 0.015625)
-  --material FILE.kes       KES material file (Data/materials/): its W, B, G and
-                            C0 replace --areal-density, --bending-rigidity,
-                            --shear-rigidity and --c0
+  --material FILE.kes       KES material file (Data/materials/): its W, B, 2HB,
+                            G and C0 replace --areal-density, --bending-rigidity,
+                            --bending-hysteresis, --shear-rigidity and --c0
   --areal-density KG_M2     fabric weight, kg/m^2 (default 0.2)
   --c0 J                    stretch/compression energy scale C0, J (default 1000)
   --stretch-damping RATE    stretch damping rate, 1/s (default 0.9)
   --bending-rigidity WEFT WARP
                             bending rigidity B of the yarns, N m (default 0 0)
+  --bending-hysteresis WEFT WARP
+                            bending hysteresis width 2HB, N (default 0 0)
   --shear-rigidity G        shear rigidity G of the weave, N/m per rad (default 0)
   --c3 KG_M3                air resistance coefficient C3, kg/m^3 (default 0)
   --wind X Y Z              air velocity, m/s (default 0 0 0)
@@ -189,6 +191,12 @@ Options parse(int argc, char* argv[], vtkClothSimulation* source)
       const double weft = parseNumber(a, value(a));
       const double warp = parseNumber(a, value(a));
       source->SetBendingRigidity(weft, warp);
+    }
+    else if (a == "--bending-hysteresis")
+    {
+      const double weft = parseNumber(a, value(a));
+      const double warp = parseNumber(a, value(a));
+      source->SetBendingHysteresis(weft, warp);
     }
     else if (a == "--shear-rigidity")
     {

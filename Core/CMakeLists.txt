@@ -1,6 +1,7 @@
 # ClothCore: the simulator, plain C++17 + Eigen + OpenMP. No VTK or ParaView here.
 add_library(ClothCore
   AdaptiveTimeStep.cxx
+  BendingHysteresis.cxx
   CantileverScene.cxx
   CantileverTest.cxx
   ClothGrid.cxx

@@ -19,6 +19,12 @@ struct ClothState
   std::vector<double> mass;       // kg
   std::vector<std::uint8_t> pinned; // 1: position prescribed, never integrated
 
+  // Bending hysteresis (BendingHysteresis.h), per hinge at its centre particle:
+  // the branch s in [-1, 1] and the signed curvature (1/m) at the last update.
+  // Empty while the model has no hysteresis.
+  std::vector<double> weftBranch, warpBranch;
+  std::vector<double> weftCurvatureSeen, warpCurvatureSeen;
+
   double time = 0.0;           // simulated time, s
   long long stepCount = 0;     // steps taken since t = 0
   double lastTimeStep = 0.0;   // the most recent dt, s

@@ -11,6 +11,7 @@
 
 #include "AirResistance.h"
 #include "BendingForce.h"
+#include "BendingHysteresis.h"
 #include "ShearForce.h"
 #include "StretchDamping.h"
 #include "StretchForce.h"
@@ -73,6 +74,11 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
   const double bendWeft = model.bendingRigidityWeft;
   const double bendWarp = model.bendingRigidityWarp;
   const double shear = model.shearRigidity;
+  // Hysteresis needs its branch state; a state without it (not yet advanced)
+  // is elastic.
+  const bool weftHysteresis = model.bendingHysteresisWeft > 0.0 && s.weftBranch.size() == s.size();
+  const bool warpHysteresis = model.bendingHysteresisWarp > 0.0 && s.warpBranch.size() == s.size();
+  const double hysteresisSlope = 1.0 / model.bendingHysteresisTransition; // 1/Kt, m
   double* shearAngleOut = out.shearAngle.data();
   double* weftCurvatureOut = out.weftCurvature.data();
   double* warpCurvatureOut = out.warpCurvature.data();
@@ -83,7 +89,7 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
   std::vector<RowAccumulator> rows(static_cast<std::size_t>(ny));
 
   // Pass 1: bending hinges and shear quadrants, each evaluated at its centre.
-  const bool structural = bendWeft > 0.0 || bendWarp > 0.0 || shear > 0.0;
+  const bool structural = bendWeft > 0.0 || bendWarp > 0.0 || shear > 0.0 || weftHysteresis || warpHysteresis;
   CentreTerms* terms = structural ? out.centreTerms.data() : nullptr;
   if (structural)
   {
@@ -106,24 +112,47 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
         // first and last row (like the particle masses); likewise a warp hinge on
         // the first and last column.
         double weftCurvature = 0.0, warpCurvature = 0.0;
+        Vec3 normal;
+        if ((weftHysteresis && j > 0 && j + 1 < nx) || (warpHysteresis && i > 0 && i + 1 < ny))
+        {
+          normal = gridNormal(s, i, j);
+        }
+        // The hysteretic moment (2HB/2) s of a hinge, scaled by its width share.
+        auto hysteresis = [&](std::size_t a, std::size_t b, double width, double branch, Vec3* slots) {
+          const double half = 0.5 * width;
+          const HysteresisForces f =
+            hysteresisForces(armPair(position(a), centre, position(b)), normal, half * branch,
+              2.0 * half * hysteresisSlope, sigma); // dM/dK <= 2 (2HB/2) / Kt
+          slots[0] += f.onFirst;
+          slots[1] += f.onSecond;
+          share(f.stiffnessBound, a, b);
+        };
         const double weftShare = (i == 0 || i == ny - 1) ? 0.5 : 1.0;
         const double warpShare = (j == 0 || j == nx - 1) ? 0.5 : 1.0;
         if (bendWeft > 0.0 && j > 0 && j + 1 < nx)
         {
           const HingeResponse h =
             hingeResponse(position(p - 1), centre, position(p + 1), weftShare * bendWeft, sigma);
-          t.weftHinge[0] = h.onFirst;
-          t.weftHinge[1] = h.onSecond;
+          t.weftHinge[0] += h.onFirst; // += : the hysteresis may be there already
+          t.weftHinge[1] += h.onSecond;
           weftCurvature = h.curvature;
           acc.bendingEnergy += h.energy;
           share(h.stiffnessBound, p - 1, p + 1);
+        }
+        if (weftHysteresis && j > 0 && j + 1 < nx)
+        {
+          hysteresis(p - 1, p + 1, weftShare * model.bendingHysteresisWeft, s.weftBranch[p], t.weftHinge);
+        }
+        if (warpHysteresis && i > 0 && i + 1 < ny)
+        {
+          hysteresis(p - row, p + row, warpShare * model.bendingHysteresisWarp, s.warpBranch[p], t.warpHinge);
         }
         if (bendWarp > 0.0 && i > 0 && i + 1 < ny)
         {
           const HingeResponse h =
             hingeResponse(position(p - row), centre, position(p + row), warpShare * bendWarp, sigma);
-          t.warpHinge[0] = h.onFirst;
-          t.warpHinge[1] = h.onSecond;
+          t.warpHinge[0] += h.onFirst;
+          t.warpHinge[1] += h.onSecond;
           warpCurvature = h.curvature;
           acc.bendingEnergy += h.energy;
           share(h.stiffnessBound, p - row, p + row);

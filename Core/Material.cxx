@@ -152,6 +152,8 @@ void applyMaterial(const Material& material, ModelParameters& model)
   model.arealDensity = material.arealDensity;
   model.bendingRigidityWarp = material.bendingRigidityWarp;
   model.bendingRigidityWeft = material.bendingRigidityWeft;
+  model.bendingHysteresisWarp = material.bendingHysteresisWarp;
+  model.bendingHysteresisWeft = material.bendingHysteresisWeft;
   model.shearRigidity = 0.5 * (material.shearRigidityWarp + material.shearRigidityWeft);
   if (material.c0 > 0.0)
   {

@@ -12,8 +12,9 @@
 //                             (default 0)
 //   C0                        stretch energy scale of eq. 6/7: J (default: keep)
 // "warp" is the property of the warp yarns (bending: the warp yarns curve).
-// The hysteresis widths are read, checked and kept; the model does not use them
-// yet (the bending and shear terms are elastic so far).
+// The bending hysteresis 2HB enters the model (BendingHysteresis.h); the shear
+// hysteresis widths 2HG, 2HG5 are read and checked but not used yet (the shear
+// term is elastic so far).
 #pragma once
 
 #include "SimulationParameters.h"
@@ -43,8 +44,8 @@ struct Material
 /// (or the missing key) for anything malformed, unknown, negative or absent.
 Material readMaterialFile(const std::string& path);
 
-/// Sets the model's areal density, bending rigidities, shear rigidity (mean of
-/// the warp and weft G) and, when given, C0 from the material.
+/// Sets the model's areal density, bending rigidities and hysteresis widths,
+/// shear rigidity (mean of the warp and weft G) and, when given, C0.
 void applyMaterial(const Material& material, ModelParameters& model);
 
 } // namespace cloth

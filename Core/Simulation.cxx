@@ -2,6 +2,7 @@
 #include "Simulation.h"
 
 #include "AdaptiveTimeStep.h"
+#include "BendingHysteresis.h"
 #include "ExplicitEuler.h"
 #include "CantileverScene.h"
 #include "HangingScene.h"
@@ -36,6 +37,7 @@ Simulation::Simulation(ClothState initial, const ModelParameters& model, const S
   {
     throw std::invalid_argument("the initial state does not have one entry per particle");
   }
+  advanceHysteresis(State, Model, true);
   evaluateForces(Control.maxStep);
   checkHealthy("in the initial state");
 }
@@ -83,6 +85,7 @@ double Simulation::step(double target)
   const double h = landingTimeStep(stable, remaining, Control);
 
   explicitEulerStep(State, Forces, h);
+  advanceHysteresis(State, Model, false);
   State.time = (h >= remaining) ? target : State.time + h;
   State.lastTimeStep = h;
   ++State.stepCount;

@@ -68,6 +68,9 @@ void validate(const ModelParameters& model)
   requireFinite("Gravity", model.gravity, "m/s^2");
   requirePositive("BendingRigidityWeft", model.bendingRigidityWeft, true);
   requirePositive("BendingRigidityWarp", model.bendingRigidityWarp, true);
+  requirePositive("BendingHysteresisWeft", model.bendingHysteresisWeft, true);
+  requirePositive("BendingHysteresisWarp", model.bendingHysteresisWarp, true);
+  requirePositive("BendingHysteresisTransition", model.bendingHysteresisTransition);
   requirePositive("ShearRigidity", model.shearRigidity, true);
   requirePositive("ViscousDamping", model.viscousDamping, true);
   requirePositive("C3", model.c3, true);

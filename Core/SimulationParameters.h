@@ -42,6 +42,12 @@ struct ModelParameters
   // 0 leaves the yarns free to fold. Elastic (linear M = B K) so far.
   double bendingRigidityWeft = 0.0;
   double bendingRigidityWarp = 0.0;
+  // Bending hysteresis width 2HB (KES) of the weft and warp yarns, N m per m of
+  // width (= N); 0 is purely elastic. Transition curvature Kt over which a hinge
+  // moves from one branch of the loop to the other, 1/m (0.1 / cm by default).
+  double bendingHysteresisWeft = 0.0;
+  double bendingHysteresisWarp = 0.0;
+  double bendingHysteresisTransition = 10.0;
   // Shear rigidity G of the weave (KES G), N/m per radian of shear angle; 0
   // leaves the weave free to shear. Elastic (linear F = G phi) so far.
   double shearRigidity = 0.0;

@@ -56,8 +56,9 @@
         <Documentation>
           Optional KES material file (the project ships Data/materials/cotton.kes, wool.kes
           and wool-polyester.kes). When set, the file's areal weight W, bending rigidities
-          B (warp, weft), shear rigidity G (mean of warp and weft) and C0 (if given) are
-          used instead of Areal Density, Bending Rigidity, Shear Rigidity and C0 below. A
+          B (warp, weft), shear rigidity G (mean of warp and weft) bending hysteresis 2HB, and C0 (if
+          given) are used instead of Areal Density, Bending Rigidity, Bending Hysteresis,
+          Shear Rigidity and C0 below. A
           malformed file is reported with its name and line.
         </Documentation>
       </StringVectorProperty>
@@ -99,6 +100,19 @@
           N m (0 or more; 1 gf cm^2/cm = 9.80665e-5 N m). Each hinge of three particles
           along a yarn stores the energy sigma^2 B K^2 / 2 with the curvature
           K = 2 cos(theta/2) / sigma of the paper's Figure 3 (elastic, M = B K).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="BendingHysteresis" label="Bending Hysteresis" command="SetBendingHysteresis"
+        number_of_elements="2" default_values="0 0">
+        <DoubleRangeDomain name="range" min="0 0" max="1 1" />
+        <Documentation>
+          Width 2HB of the KES bending hysteresis loop of the weft and the warp yarns, in
+          N m per m of width, i.e. N (0 or more; 1 gf cm/cm = 9.80665e-3 N). The moment is
+          B K + (2HB/2) s, s moving to +1 while a hinge bends further and to -1 while it
+          unbends (the two lines f(x) = kx -/+ d of the paper's section 4.2, k = B,
+          d = 2HB/2): the loop dissipates energy and a released bend rests off flat.
+          Acts on bending out of the cloth's plane.
         </Documentation>
       </DoubleVectorProperty>
 
@@ -247,6 +261,7 @@
         <Property name="C0" />
         <Property name="StretchDamping" />
         <Property name="BendingRigidity" />
+        <Property name="BendingHysteresis" />
         <Property name="ShearRigidity" />
         <Property name="ViscousDamping" />
       </PropertyGroup>

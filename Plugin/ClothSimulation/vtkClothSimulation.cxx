@@ -166,6 +166,7 @@ vtkClothSimulation::vtkClothSimulation()
   , StretchDamping(0.9)
   , Gravity{ 0.0, 0.0, -9.81 }
   , BendingRigidity{ 0.0, 0.0 }
+  , BendingHysteresis{ 0.0, 0.0 }
   , ShearRigidity(0.0)
   , ViscousDamping(0.0)
   , MaterialFile(nullptr)
@@ -337,6 +338,8 @@ void vtkClothSimulation::PrintSelf(ostream& os, vtkIndent indent)
      << this->Gravity[2] << " m/s^2\n";
   os << indent << "BendingRigidity: " << this->BendingRigidity[0] << " "
      << this->BendingRigidity[1] << " N m\n";
+  os << indent << "BendingHysteresis: " << this->BendingHysteresis[0] << " "
+     << this->BendingHysteresis[1] << " N\n";
   os << indent << "ShearRigidity: " << this->ShearRigidity << " N/m/rad\n";
   os << indent << "MaterialFile: " << (this->MaterialFile ? this->MaterialFile : "(none)") << "\n";
   os << indent << "ViscousDamping: " << this->ViscousDamping << " 1/s\n";

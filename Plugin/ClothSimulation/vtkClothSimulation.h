@@ -112,6 +112,15 @@ public:
   ///@}
 
   ///@{
+  /// Bending hysteresis width 2HB (KES) of the weft and warp yarns, N m per m of
+  /// width = N (>= 0; 1 gf cm/cm = 9.80665e-3 N): the moment is B K + (2HB/2) s,
+  /// s the loading (+1) or unloading (-1) branch (Core/BendingHysteresis.h).
+  /// Default 0 0 (elastic).
+  vtkSetVector2Macro(BendingHysteresis, double);
+  vtkGetVector2Macro(BendingHysteresis, double);
+  ///@}
+
+  ///@{
   /// Shear rigidity G of the weave (KES G), N/m per radian (>= 0; 1 gf/cm/degree
   /// = 56.19 N/m per radian). Elastic: F = G phi. Default 0.
   vtkSetMacro(ShearRigidity, double);
@@ -120,9 +129,10 @@ public:
 
   ///@{
   /// A KES material file (Data/materials/*.kes, format in Core/Material.h). When
-  /// set, its areal weight, bending rigidities, shear rigidity (mean of warp and
-  /// weft) and C0 (if given) replace ArealDensity, BendingRigidity, ShearRigidity
-  /// and C0. Empty or null: use those properties. Default null.
+  /// set, its areal weight, bending rigidities and hysteresis widths, shear
+  /// rigidity (mean of warp and weft) and C0 (if given) replace ArealDensity,
+  /// BendingRigidity, BendingHysteresis, ShearRigidity and C0. Empty or null: use
+  /// those properties. Default null.
   vtkSetStringMacro(MaterialFile);
   vtkGetStringMacro(MaterialFile);
   ///@}
@@ -209,6 +219,7 @@ protected:
   double StretchDamping;
   double Gravity[3];
   double BendingRigidity[2];
+  double BendingHysteresis[2];
   double ShearRigidity;
   double ViscousDamping;
   char* MaterialFile;

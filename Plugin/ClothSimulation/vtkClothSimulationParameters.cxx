@@ -31,6 +31,8 @@ ModelParameters modelParameters(vtkClothSimulation* source)
   model.gravity = Vec3{ g[0], g[1], g[2] };
   model.bendingRigidityWeft = source->GetBendingRigidity()[0];
   model.bendingRigidityWarp = source->GetBendingRigidity()[1];
+  model.bendingHysteresisWeft = source->GetBendingHysteresis()[0];
+  model.bendingHysteresisWarp = source->GetBendingHysteresis()[1];
   model.shearRigidity = source->GetShearRigidity();
   model.viscousDamping = source->GetViscousDamping();
   model.c3 = source->GetC3();

@@ -5,6 +5,7 @@ add_executable(ClothCoreTests
   TestAdaptiveTimeStep.cxx
   TestAirResistance.cxx
   TestBendingForce.cxx
+  TestBendingHysteresis.cxx
   TestCantilever.cxx
   TestClothGrid.cxx
   TestForceAssembly.cxx

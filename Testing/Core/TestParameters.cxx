@@ -53,6 +53,8 @@ TEST(Parameters, EveryNumericPropertyRejectsBadValues)
     { "Gravity", [](auto&, auto& m, auto&, double v) { m.gravity.y = std::isnan(v) ? v : std::numeric_limits<double>::infinity(); }, true },
     { "BendingRigidityWeft", [](auto&, auto& m, auto&, double v) { m.bendingRigidityWeft = v; }, true },
     { "BendingRigidityWarp", [](auto&, auto& m, auto&, double v) { m.bendingRigidityWarp = v; }, true },
+    { "BendingHysteresisWeft", [](auto&, auto& m, auto&, double v) { m.bendingHysteresisWeft = v; }, true },
+    { "BendingHysteresisTransition", [](auto&, auto& m, auto&, double v) { m.bendingHysteresisTransition = v; }, false },
     { "ShearRigidity", [](auto&, auto& m, auto&, double v) { m.shearRigidity = v; }, true },
     { "ViscousDamping", [](auto&, auto& m, auto&, double v) { m.viscousDamping = v; }, true },
     { "C3", [](auto&, auto& m, auto&, double v) { m.c3 = v; }, true },

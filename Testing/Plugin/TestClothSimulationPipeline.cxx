@@ -173,6 +173,7 @@ void testBadInput()
     { "StretchDamping", [](vtkClothSimulation* s, double v) { s->SetStretchDamping(v); }, true },
     { "Gravity", [](vtkClothSimulation* s, double v) { s->SetGravity(0, std::isnan(v) ? v : INFINITY, 0); }, true },
     { "BendingRigidity", [](vtkClothSimulation* s, double v) { s->SetBendingRigidity(0, v); }, true },
+    { "BendingHysteresis", [](vtkClothSimulation* s, double v) { s->SetBendingHysteresis(v, 0); }, true },
     { "ShearRigidity", [](vtkClothSimulation* s, double v) { s->SetShearRigidity(v); }, true },
     { "ViscousDamping", [](vtkClothSimulation* s, double v) { s->SetViscousDamping(v); }, true },
     { "Scene", [](vtkClothSimulation* s, double v) { s->SetScene(std::isnan(v) ? 7 : static_cast<int>(v) - 1); }, true },
@@ -226,6 +227,7 @@ void testMaterialFile()
   auto typed = smallSource();
   typed->SetArealDensity(0.12);                        // W = 12 mg/cm^2
   typed->SetBendingRigidity(0.2 * 9.80665e-5, 0.2 * 9.80665e-5); // B = 0.2 gf cm^2/cm
+  typed->SetBendingHysteresis(0.2 * 9.80665e-3, 0.2 * 9.80665e-3); // 2HB = 0.2 gf cm/cm
   typed->SetShearRigidity(1.5 * 0.980665 * 180.0 / 3.14159265358979323846); // G = 1.5 gf/cm/deg
   typed->UpdateTimeStep(0.2);
   CHECK(field(fromFile, "StepCount") == field(typed, "StepCount"), "same steps from file and properties");

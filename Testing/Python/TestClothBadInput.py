@@ -10,7 +10,8 @@ checks = support.Checks()
 
 NAN = float("nan")
 # property -> (good value, bad values); zero is legal for StretchDamping,
-# BendingRigidity, ShearRigidity, ViscousDamping, C3, Gravity and Wind.
+# BendingRigidity, BendingHysteresis, ShearRigidity, ViscousDamping, C3, Gravity
+# and Wind.
 cases = {
     "Spacing": (1.0 / 16, [NAN, -1.0, 0.0]),
     "ArealDensity": (0.2, [NAN, -1.0, 0.0]),
@@ -23,6 +24,7 @@ cases = {
     "MaxTimeStep": (1e-3, [NAN, -1.0, 0.0]),
     "Gravity": ([0.0, 0.0, -9.81], [[0.0, 0.0, NAN], [0.0, float("inf"), 0.0]]),
     "BendingRigidity": ([0.0, 0.0], [[NAN, 0.0], [0.0, -1.0]]),
+    "BendingHysteresis": ([0.0, 0.0], [[NAN, 0.0], [0.0, -1.0]]),
     "ShearRigidity": (0.0, [NAN, -1.0]),
     "ViscousDamping": (0.0, [NAN, -1.0]),
     "Scene": (0, [5, -1]),
