@@ -44,8 +44,9 @@ on a strip clamped at one end and reports its bending length.
   --resolution NX NY        particles along x (weft) and z (warp), default 65 65
   --spacing M               rest distance between particles, m (default 0.015625)
   --material FILE.kes       KES material file (Data/materials/): its W, B, 2HB,
-                            G and C0 replace --areal-density, --bending-rigidity,
-                            --bending-hysteresis, --shear-rigidity and --c0
+                            G, 2HG and C0 replace --areal-density,
+                            --bending-rigidity, --bending-hysteresis,
+                            --shear-rigidity, --shear-hysteresis and --c0
   --areal-density KG_M2     fabric weight, kg/m^2 (default 0.2)
   --c0 J                    stretch/compression energy scale C0, J (default 1000)
   --stretch-damping RATE    stretch damping rate, 1/s (default 0.9)
@@ -54,6 +55,7 @@ on a strip clamped at one end and reports its bending length.
   --bending-hysteresis WEFT WARP
                             bending hysteresis width 2HB, N (default 0 0)
   --shear-rigidity G        shear rigidity G of the weave, N/m per rad (default 0)
+  --shear-hysteresis W      shear hysteresis width 2HG, N/m (default 0)
   --c3 KG_M3                air resistance coefficient C3, kg/m^3 (default 0)
   --wind X Y Z              air velocity, m/s (default 0 0 0)
   --pinning NAME            none | corners | edge (default corners)
@@ -201,6 +203,10 @@ Options parse(int argc, char* argv[], vtkClothSimulation* source)
     else if (a == "--shear-rigidity")
     {
       source->SetShearRigidity(parseNumber(a, value(a)));
+    }
+    else if (a == "--shear-hysteresis")
+    {
+      source->SetShearHysteresis(parseNumber(a, value(a)));
     }
     else if (a == "--c3")
     {

@@ -23,7 +23,7 @@
 
 #include "ArmPair.h"
 #include "ClothState.h"
-#include "SimulationParameters.h"
+#include "HysteresisBranch.h"
 
 #include <cmath>
 
@@ -36,20 +36,6 @@ inline double signedCurvature(const ArmPair& arms, const Vec3& normal, double si
   return dot(normal, arms.e1 + arms.e2) / sigma;
 }
 
-/// The branch s after the curvature changed by dK (1/m), transition Kt (1/m).
-inline double advanceBranch(double branch, double dK, double transition)
-{
-  if (dK > 0.0)
-  {
-    return 1.0 - (1.0 - branch) * std::exp(-dK / transition);
-  }
-  if (dK < 0.0)
-  {
-    return -1.0 + (1.0 + branch) * std::exp(dK / transition);
-  }
-  return branch;
-}
-
 struct HysteresisForces
 {
   Vec3 onFirst, onSecond; // N; the centre takes minus their sum
@@ -60,7 +46,7 @@ struct HysteresisForces
 /// hinge's width share) on the two arm ends: -sigma^2 mh dK/dx with n fixed,
 /// dK/da = (n - (n.e1) e1) / (sigma l1). slope bounds dM/dK (N m), for the
 /// stiffness estimate 4 (dM/dK + sigma |mh|) (1/l1 + 1/l2)^2.
-inline HysteresisForces hysteresisForces(
+inline HysteresisForces bendingHysteresisForces(
   const ArmPair& arms, const Vec3& normal, double mh, double slope, double sigma)
 {
   const Vec3 g1 = arms.inverseL1 * (normal - dot(normal, arms.e1) * arms.e1);
@@ -73,10 +59,5 @@ inline HysteresisForces hysteresisForces(
 /// Unit normal of the sheet at particle (i, j), from the unit vectors to its
 /// neighbours (AirResistance.h's surfaceNormal).
 Vec3 gridNormal(const ClothState& state, int i, int j);
-
-/// Moves every hinge's branch by the change of its signed curvature since the
-/// last call and records the new curvature. With `start`, only records the
-/// curvature and puts every branch at 0 (a fresh, unloaded fabric).
-void advanceHysteresis(ClothState& state, const ModelParameters& model, bool start);
 
 } // namespace cloth

@@ -9,6 +9,7 @@ add_library(ClothCore
   ExplicitEuler.cxx
   ForceAssembly.cxx
   HangingScene.cxx
+  HysteresisState.cxx
   Material.cxx
   Simulation.cxx
   SimulationParameters.cxx)

@@ -24,6 +24,10 @@ struct ClothState
   // Empty while the model has no hysteresis.
   std::vector<double> weftBranch, warpBranch;
   std::vector<double> weftCurvatureSeen, warpCurvatureSeen;
+  // Shear hysteresis (ShearHysteresis.h), four quadrants per particle at
+  // 4 p + k (k in the quadrantArms order): branch and shear angle (rad) at the
+  // last update. Empty while the model has no shear hysteresis.
+  std::vector<double> quadrantBranch, quadrantAngleSeen;
 
   double time = 0.0;           // simulated time, s
   long long stepCount = 0;     // steps taken since t = 0

@@ -12,6 +12,7 @@
 #include "AirResistance.h"
 #include "BendingForce.h"
 #include "BendingHysteresis.h"
+#include "ShearHysteresis.h"
 #include "ShearForce.h"
 #include "StretchDamping.h"
 #include "StretchForce.h"
@@ -79,6 +80,9 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
   const bool weftHysteresis = model.bendingHysteresisWeft > 0.0 && s.weftBranch.size() == s.size();
   const bool warpHysteresis = model.bendingHysteresisWarp > 0.0 && s.warpBranch.size() == s.size();
   const double hysteresisSlope = 1.0 / model.bendingHysteresisTransition; // 1/Kt, m
+  const bool shearHysteresis = model.shearHysteresis > 0.0 && s.quadrantBranch.size() == 4 * s.size();
+  const double halfShearWidth = 0.5 * model.shearHysteresis;               // N/m
+  const double shearSlope = 2.0 * halfShearWidth / model.shearHysteresisTransition; // N/m/rad
   double* shearAngleOut = out.shearAngle.data();
   double* weftCurvatureOut = out.weftCurvature.data();
   double* warpCurvatureOut = out.warpCurvature.data();
@@ -89,7 +93,8 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
   std::vector<RowAccumulator> rows(static_cast<std::size_t>(ny));
 
   // Pass 1: bending hinges and shear quadrants, each evaluated at its centre.
-  const bool structural = bendWeft > 0.0 || bendWarp > 0.0 || shear > 0.0 || weftHysteresis || warpHysteresis;
+  const bool structural =
+    bendWeft > 0.0 || bendWarp > 0.0 || shear > 0.0 || weftHysteresis || warpHysteresis || shearHysteresis;
   CentreTerms* terms = structural ? out.centreTerms.data() : nullptr;
   if (structural)
   {
@@ -121,7 +126,7 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
         auto hysteresis = [&](std::size_t a, std::size_t b, double width, double branch, Vec3* slots) {
           const double half = 0.5 * width;
           const HysteresisForces f =
-            hysteresisForces(armPair(position(a), centre, position(b)), normal, half * branch,
+            bendingHysteresisForces(armPair(position(a), centre, position(b)), normal, half * branch,
               2.0 * half * hysteresisSlope, sigma); // dM/dK <= 2 (2HB/2) / Kt
           slots[0] += f.onFirst;
           slots[1] += f.onSecond;
@@ -159,16 +164,10 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
         }
         double angleSum = 0.0;
         int quadrants = 0;
-        if (shear > 0.0)
+        if (shear > 0.0 || shearHysteresis)
         {
-          const bool hasEast = j + 1 < nx, hasWest = j > 0, hasNorth = i + 1 < ny, hasSouth = i > 0;
           // (present, first arm end, second arm end) in the CentreTerms order.
-          const struct
-          {
-            bool present;
-            std::size_t first, second;
-          } arms[4] = { { hasEast && hasNorth, p + 1, p + row }, { hasNorth && hasWest, p + row, p - 1 },
-            { hasWest && hasSouth, p - 1, p - row }, { hasSouth && hasEast, p - row, p + 1 } };
+          const auto arms = quadrantArms(g, i, j);
           for (int k = 0; k < 4; ++k)
           {
             if (!arms[k].present)
@@ -183,6 +182,15 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
             angleSum += std::abs(q.angle);
             ++quadrants;
             share(q.stiffnessBound, arms[k].first, arms[k].second);
+            if (shearHysteresis)
+            {
+              const ShearHysteresisForces h = shearHysteresisForces(
+                armPair(position(arms[k].first), centre, position(arms[k].second)),
+                halfShearWidth * s.quadrantBranch[4 * p + k], shearSlope, sigma);
+              t.quadrant[k][0] += h.onFirst;
+              t.quadrant[k][1] += h.onSecond;
+              share(h.stiffnessBound, arms[k].first, arms[k].second);
+            }
           }
         }
         shearAngleOut[p] = quadrants > 0 ? angleSum / quadrants : 0.0;

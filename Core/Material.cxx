@@ -155,6 +155,7 @@ void applyMaterial(const Material& material, ModelParameters& model)
   model.bendingHysteresisWarp = material.bendingHysteresisWarp;
   model.bendingHysteresisWeft = material.bendingHysteresisWeft;
   model.shearRigidity = 0.5 * (material.shearRigidityWarp + material.shearRigidityWeft);
+  model.shearHysteresis = material.shearHysteresis;
   if (material.c0 > 0.0)
   {
     model.c0 = material.c0;

@@ -12,9 +12,8 @@
 //                             (default 0)
 //   C0                        stretch energy scale of eq. 6/7: J (default: keep)
 // "warp" is the property of the warp yarns (bending: the warp yarns curve).
-// The bending hysteresis 2HB enters the model (BendingHysteresis.h); the shear
-// hysteresis widths 2HG, 2HG5 are read and checked but not used yet (the shear
-// term is elastic so far).
+// 2HB and 2HG enter the model (BendingHysteresis.h, ShearHysteresis.h); 2HG5 is
+// read and checked but not used (the model's shear loop has one width).
 #pragma once
 
 #include "SimulationParameters.h"
@@ -45,7 +44,8 @@ struct Material
 Material readMaterialFile(const std::string& path);
 
 /// Sets the model's areal density, bending rigidities and hysteresis widths,
-/// shear rigidity (mean of the warp and weft G) and, when given, C0.
+/// shear rigidity (mean of the warp and weft G), shear hysteresis 2HG and, when
+/// given, C0.
 void applyMaterial(const Material& material, ModelParameters& model);
 
 } // namespace cloth

@@ -21,6 +21,23 @@
 namespace cloth
 {
 
+/// Shear angle phi = asin(e1.e2) of a quadrant (rad, > 0 when it has closed),
+/// and the cosine it is taken from, clamped: parallel arms (|cos| = 1, phi = 90
+/// degrees) would make dphi/dcos infinite; a weave cannot get there, and the
+/// clamp keeps a diverging run finite until the divergence check stops it.
+struct ShearAngle
+{
+  double cosine;
+  double phi;
+  double sine; // cos(phi) = sqrt(1 - cosine^2) = dcosine/dphi
+};
+
+inline ShearAngle shearAngle(const ArmPair& arms)
+{
+  const double cosine = std::clamp(arms.cosine, -1.0 + 1e-9, 1.0 - 1e-9);
+  return { cosine, std::asin(cosine), std::sqrt(1.0 - cosine * cosine) };
+}
+
 struct QuadrantResponse
 {
   Vec3 onFirst;  // force on the first arm's end particle, N
@@ -36,12 +53,8 @@ struct QuadrantResponse
 inline QuadrantResponse quadrantResponse(const Vec3& a, const Vec3& c, const Vec3& b, double rigidity, double sigma)
 {
   const ArmPair arms = armPair(a, c, b);
-  // Parallel arms (|cos| = 1, phi = 90 degrees) would make dphi/dcos infinite: a
-  // weave cannot get there, and the clamp keeps a diverging run finite until the
-  // divergence check stops it.
-  const double cosine = std::clamp(arms.cosine, -1.0 + 1e-9, 1.0 - 1e-9);
-  const double phi = std::asin(cosine);
-  const double sine = std::sqrt(1.0 - cosine * cosine); // cos(phi) = dcos/dphi
+  const ShearAngle angle = shearAngle(arms);
+  const double cosine = angle.cosine, phi = angle.phi, sine = angle.sine;
   const double scale = 0.25 * rigidity * sigma * sigma;  // U = scale phi^2 / 2
   const double dUdCos = scale * phi / sine;
   const double d2UdCos2 = scale * (1.0 + phi * cosine / sine) / (sine * sine);

@@ -2,7 +2,7 @@
 #include "Simulation.h"
 
 #include "AdaptiveTimeStep.h"
-#include "BendingHysteresis.h"
+#include "HysteresisState.h"
 #include "ExplicitEuler.h"
 #include "CantileverScene.h"
 #include "HangingScene.h"

@@ -72,6 +72,8 @@ void validate(const ModelParameters& model)
   requirePositive("BendingHysteresisWarp", model.bendingHysteresisWarp, true);
   requirePositive("BendingHysteresisTransition", model.bendingHysteresisTransition);
   requirePositive("ShearRigidity", model.shearRigidity, true);
+  requirePositive("ShearHysteresis", model.shearHysteresis, true);
+  requirePositive("ShearHysteresisTransition", model.shearHysteresisTransition);
   requirePositive("ViscousDamping", model.viscousDamping, true);
   requirePositive("C3", model.c3, true);
   requireFinite("Wind", model.wind, "m/s");

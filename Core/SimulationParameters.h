@@ -51,6 +51,10 @@ struct ModelParameters
   // Shear rigidity G of the weave (KES G), N/m per radian of shear angle; 0
   // leaves the weave free to shear. Elastic (linear F = G phi) so far.
   double shearRigidity = 0.0;
+  // Shear hysteresis width 2HG (KES, at 0.5 degrees), N/m; 0 is elastic.
+  // Transition angle phit of its branches, rad (0.1 degree by default).
+  double shearHysteresis = 0.0;
+  double shearHysteresisTransition = 0.1 * 3.14159265358979323846 / 180.0;
   // Mass-proportional viscous damping F = -alpha m v (Rayleigh alpha), 1/s. Not
   // part of the paper's model (whose damping is the stretch damping and the
   // hysteresis); used to relax virtual tests to their static shape. 0 = none.

@@ -56,9 +56,9 @@
         <Documentation>
           Optional KES material file (the project ships Data/materials/cotton.kes, wool.kes
           and wool-polyester.kes). When set, the file's areal weight W, bending rigidities
-          B (warp, weft), shear rigidity G (mean of warp and weft) bending hysteresis 2HB, and C0 (if
-          given) are used instead of Areal Density, Bending Rigidity, Bending Hysteresis,
-          Shear Rigidity and C0 below. A
+          B (warp, weft), shear rigidity G (mean of warp and weft) bending hysteresis 2HB, shear
+          hysteresis 2HG and C0 (if given) are used instead of Areal Density, Bending
+          Rigidity, Bending Hysteresis, Shear Rigidity, Shear Hysteresis and C0 below. A
           malformed file is reported with its name and line.
         </Documentation>
       </StringVectorProperty>
@@ -124,6 +124,17 @@
           or more; 1 gf/cm/degree = 56.19 N/m per radian). Each of the four quadrant
           angles around a particle stores G sigma^2 phi^2 / 8, phi its departure from
           90 degrees (elastic, F = G phi).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="ShearHysteresis" label="Shear Hysteresis" command="SetShearHysteresis"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="100" />
+        <Documentation>
+          Width 2HG of the KES shear hysteresis loop (at 0.5 degrees), in N/m (0 or more;
+          1 gf/cm = 0.980665 N/m). Each quadrant's shear force per length is
+          G phi + (2HG/2) s, its branch s moving to +1 while the angle grows and to -1
+          while it shrinks; opening and closing quadrants load separately.
         </Documentation>
       </DoubleVectorProperty>
 
@@ -263,6 +274,7 @@
         <Property name="BendingRigidity" />
         <Property name="BendingHysteresis" />
         <Property name="ShearRigidity" />
+        <Property name="ShearHysteresis" />
         <Property name="ViscousDamping" />
       </PropertyGroup>
       <PropertyGroup label="Environment">

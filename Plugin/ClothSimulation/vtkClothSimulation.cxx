@@ -168,6 +168,7 @@ vtkClothSimulation::vtkClothSimulation()
   , BendingRigidity{ 0.0, 0.0 }
   , BendingHysteresis{ 0.0, 0.0 }
   , ShearRigidity(0.0)
+  , ShearHysteresis(0.0)
   , ViscousDamping(0.0)
   , MaterialFile(nullptr)
   , C3(0.0)
@@ -341,6 +342,7 @@ void vtkClothSimulation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BendingHysteresis: " << this->BendingHysteresis[0] << " "
      << this->BendingHysteresis[1] << " N\n";
   os << indent << "ShearRigidity: " << this->ShearRigidity << " N/m/rad\n";
+  os << indent << "ShearHysteresis: " << this->ShearHysteresis << " N/m\n";
   os << indent << "MaterialFile: " << (this->MaterialFile ? this->MaterialFile : "(none)") << "\n";
   os << indent << "ViscousDamping: " << this->ViscousDamping << " 1/s\n";
   os << indent << "C3: " << this->C3 << " kg/m^3\n";

@@ -130,9 +130,9 @@ public:
   ///@{
   /// A KES material file (Data/materials/*.kes, format in Core/Material.h). When
   /// set, its areal weight, bending rigidities and hysteresis widths, shear
-  /// rigidity (mean of warp and weft) and C0 (if given) replace ArealDensity,
-  /// BendingRigidity, BendingHysteresis, ShearRigidity and C0. Empty or null: use
-  /// those properties. Default null.
+  /// rigidity (mean of warp and weft), shear hysteresis 2HG and C0 (if given)
+  /// replace ArealDensity, BendingRigidity, BendingHysteresis, ShearRigidity,
+  /// ShearHysteresis and C0. Empty or null: use those properties. Default null.
   vtkSetStringMacro(MaterialFile);
   vtkGetStringMacro(MaterialFile);
   ///@}
@@ -142,6 +142,14 @@ public:
   /// model; settles a strip or a drape to its static shape. Default 0.
   vtkSetMacro(ViscousDamping, double);
   vtkGetMacro(ViscousDamping, double);
+  ///@}
+
+  ///@{
+  /// Shear hysteresis width 2HG (KES, at 0.5 degrees), N/m (>= 0; 1 gf/cm =
+  /// 0.980665 N/m): each quadrant's shear force per length is G phi + (2HG/2) s
+  /// (Core/ShearHysteresis.h). Default 0 (elastic).
+  vtkSetMacro(ShearHysteresis, double);
+  vtkGetMacro(ShearHysteresis, double);
   ///@}
 
   ///@{
@@ -221,6 +229,7 @@ protected:
   double BendingRigidity[2];
   double BendingHysteresis[2];
   double ShearRigidity;
+  double ShearHysteresis;
   double ViscousDamping;
   char* MaterialFile;
   double C3;

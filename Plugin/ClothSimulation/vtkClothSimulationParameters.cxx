@@ -34,6 +34,7 @@ ModelParameters modelParameters(vtkClothSimulation* source)
   model.bendingHysteresisWeft = source->GetBendingHysteresis()[0];
   model.bendingHysteresisWarp = source->GetBendingHysteresis()[1];
   model.shearRigidity = source->GetShearRigidity();
+  model.shearHysteresis = source->GetShearHysteresis();
   model.viscousDamping = source->GetViscousDamping();
   model.c3 = source->GetC3();
   const double* w = source->GetWind();

@@ -13,6 +13,7 @@ add_executable(ClothCoreTests
   TestMaterial.cxx
   TestParameters.cxx
   TestShearForce.cxx
+  TestShearHysteresis.cxx
   TestStretchForce.cxx)
 target_link_libraries(ClothCoreTests PRIVATE ClothCore GTest::gtest_main OpenMP::OpenMP_CXX)
 target_compile_definitions(ClothCoreTests PRIVATE "CLOTH_DATA_DIR=\"${CMAKE_SOURCE_DIR}/Data\"")

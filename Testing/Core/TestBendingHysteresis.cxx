@@ -4,6 +4,7 @@
 // that gives back the material's B and 2HB, dissipates energy, and rests off
 // flat when unloaded (the deformed equilibrium of Figure 14).
 #include "BendingHysteresis.h"
+#include "HysteresisState.h"
 #include "ForceAssembly.h"
 #include "KesUnits.h"
 #include "Material.h"
@@ -65,60 +66,18 @@ void bend(ClothState& s, double curvature)
   }
 }
 
-struct LoopPoint
-{
-  double curvature; // 1/m
-  double moment;    // N m per m of width
-};
-
-/// The KES cycle on the sheet: moment per width from the virtual work of the
-/// assembled forces, -sum F . dx/dK over the area the weft hinges cover.
-std::vector<LoopPoint> kesBendingLoop(const ModelParameters& model)
+/// The KES cycle on the sheet (moment per width against curvature).
+std::vector<fixtures::LoopPoint> kesBendingLoop(const ModelParameters& model)
 {
   const int nx = 9, ny = 4;
-  ClothState s = fixtures::perturbedSheet(nx, ny, Sigma, 0.0, 1);
-  bend(s, 0.0);
-  advanceHysteresis(s, model, true);
-  const double kmax = kes::curvature(2.5), dk = kes::curvature(0.01);
-  std::vector<double> path;
-  for (double k = 0.0; k < kmax; k += dk) path.push_back(k);
-  for (double k = kmax; k > -kmax; k -= dk) path.push_back(k);
-  for (double k = -kmax; k <= 0.0 + 1e-9; k += dk) path.push_back(k);
-  const double area = (nx - 2) * Sigma * (ny - 1) * Sigma;
-  std::vector<LoopPoint> loop;
-  ForceField f;
-  for (double k : path)
-  {
-    bend(s, k);
-    advanceHysteresis(s, model, false);
-    computeForces(s, model, 0.0, f);
-    ClothState ahead = s, behind = s;
-    const double h = 1e-4;
-    bend(ahead, k + h);
-    bend(behind, k - h);
-    double work = 0.0;
-    for (std::size_t p = 0; p < s.size(); ++p)
-    {
-      work += f.fx[p] * (ahead.x[p] - behind.x[p]) + f.fy[p] * (ahead.y[p] - behind.y[p]);
-    }
-    loop.push_back({ k, -work / (2.0 * h) / area });
-  }
-  return loop;
+  const double step = kes::curvature(0.01);
+  return fixtures::virtualWorkLoop(fixtures::perturbedSheet(nx, ny, Sigma, 0.0, 1), model, bend,
+    fixtures::kesCycle(kes::curvature(2.5), step), (nx - 2) * Sigma * (ny - 1) * Sigma, 1e-4);
 }
 
-/// Moment on the first (loading) or the later (unloading) pass through K.
-double momentAt(const std::vector<LoopPoint>& loop, double k, bool loading)
+double momentAt(const std::vector<fixtures::LoopPoint>& loop, double k, bool loading)
 {
-  const double dk = kes::curvature(0.01);
-  for (std::size_t n = 1; n < loop.size(); ++n)
-  {
-    const bool rising = loop[n].curvature > loop[n - 1].curvature;
-    if (rising == loading && std::abs(loop[n].curvature - k) < 0.5 * dk)
-    {
-      return loop[n].moment;
-    }
-  }
-  return NAN;
+  return fixtures::loopValueAt(loop, k, loading, kes::curvature(0.01));
 }
 } // namespace
 
@@ -131,7 +90,7 @@ TEST(BendingHysteresis, VirtualKesBendingTestGivesBackBAnd2HBForEachMaterial)
     applyMaterial(material, model);
     model.shearRigidity = 0.0;
     model.bendingHysteresisTransition = kes::curvature(0.05);
-    const std::vector<LoopPoint> loop = kesBendingLoop(model);
+    const std::vector<fixtures::LoopPoint> loop = kesBendingLoop(model);
 
     // KES reading: B is the slope of the loading branch between 0.5 and 1.5 /cm,
     // 2HB its width at 1 /cm.
@@ -142,12 +101,7 @@ TEST(BendingHysteresis, VirtualKesBendingTestGivesBackBAnd2HBForEachMaterial)
     EXPECT_NEAR(width, material.bendingHysteresisWeft, 0.05 * material.bendingHysteresisWeft) << file;
 
     // The loop dissipates: the work done over the closed cycle is positive.
-    double dissipated = 0.0;
-    for (std::size_t n = 1; n < loop.size(); ++n)
-    {
-      dissipated += 0.5 * (loop[n].moment + loop[n - 1].moment) * (loop[n].curvature - loop[n - 1].curvature);
-    }
-    EXPECT_GT(dissipated, 0.5 * width * 2.0 * kes::curvature(2.5)) << file; // about 2HB x 2 Kmax
+    EXPECT_GT(fixtures::loopWork(loop), 0.5 * width * 2.0 * kes::curvature(2.5)) << file; // about 2HB x 2 Kmax
     // Unloading from +2.5 /cm, the moment vanishes off flat, at K = (2HB/2) / B.
     const double rest = 0.5 * material.bendingHysteresisWeft / material.bendingRigidityWeft;
     EXPECT_GT(momentAt(loop, rest + kes::curvature(0.1), false), 0.0) << file;
@@ -159,7 +113,7 @@ TEST(BendingHysteresis, ElasticWithoutWidth)
 {
   ModelParameters model = fixtures::internalOnly(100.0);
   model.bendingRigidityWeft = 1e-5;
-  const std::vector<LoopPoint> loop = kesBendingLoop(model);
+  const std::vector<fixtures::LoopPoint> loop = kesBendingLoop(model);
   const double k = kes::curvature(1.0);
   EXPECT_NEAR(momentAt(loop, k, true), momentAt(loop, k, false), 1e-9);
   EXPECT_NEAR(momentAt(loop, k, true), 1e-5 * k, 1e-3 * 1e-5 * k);

@@ -56,6 +56,8 @@ TEST(Parameters, EveryNumericPropertyRejectsBadValues)
     { "BendingHysteresisWeft", [](auto&, auto& m, auto&, double v) { m.bendingHysteresisWeft = v; }, true },
     { "BendingHysteresisTransition", [](auto&, auto& m, auto&, double v) { m.bendingHysteresisTransition = v; }, false },
     { "ShearRigidity", [](auto&, auto& m, auto&, double v) { m.shearRigidity = v; }, true },
+    { "ShearHysteresis", [](auto&, auto& m, auto&, double v) { m.shearHysteresis = v; }, true },
+    { "ShearHysteresisTransition", [](auto&, auto& m, auto&, double v) { m.shearHysteresisTransition = v; }, false },
     { "ViscousDamping", [](auto&, auto& m, auto&, double v) { m.viscousDamping = v; }, true },
     { "C3", [](auto&, auto& m, auto&, double v) { m.c3 = v; }, true },
     { "Wind", [](auto&, auto& m, auto&, double v) { m.wind.x = std::isnan(v) ? v : std::numeric_limits<double>::infinity(); }, true },

@@ -3,10 +3,14 @@
 #pragma once
 
 #include "ClothState.h"
+#include "ForceAssembly.h"
 #include "HangingScene.h"
+#include "HysteresisState.h"
 #include "SimulationParameters.h"
 
+#include <cmath>
 #include <random>
+#include <vector>
 
 namespace cloth
 {
@@ -55,6 +59,81 @@ inline ModelParameters internalOnly(double c0)
   model.c0 = c0;
   model.gravity = Vec3{ 0.0, 0.0, 0.0 };
   return model;
+}
+
+/// A point of a virtual test's loop: the deformation parameter and the
+/// generalized force per area conjugate to it.
+struct LoopPoint
+{
+  double x;
+  double force;
+};
+
+/// The KES-style cycle 0 -> +max -> -max -> 0 in steps of `step`.
+inline std::vector<double> kesCycle(double max, double step)
+{
+  std::vector<double> path;
+  for (double x = 0.0; x < max; x += step) path.push_back(x);
+  for (double x = max; x > -max; x -= step) path.push_back(x);
+  for (double x = -max; x <= 1e-12 * max; x += step) path.push_back(x);
+  return path;
+}
+
+/// A virtual test: `place(state, x)` deforms the sheet kinematically by the
+/// parameter x; along `path` the hysteresis is advanced and the assembled forces
+/// give, by virtual work, -sum F . dx/dparam / area (a moment per width for a
+/// curvature, a force per length for a shear angle).
+template <class Place>
+std::vector<LoopPoint> virtualWorkLoop(
+  ClothState s, const ModelParameters& model, Place place, const std::vector<double>& path, double area, double h)
+{
+  place(s, 0.0);
+  advanceHysteresis(s, model, true);
+  std::vector<LoopPoint> loop;
+  ForceField f;
+  for (double x : path)
+  {
+    place(s, x);
+    advanceHysteresis(s, model, false);
+    computeForces(s, model, 0.0, f);
+    ClothState ahead = s, behind = s;
+    place(ahead, x + h);
+    place(behind, x - h);
+    double work = 0.0;
+    for (std::size_t p = 0; p < s.size(); ++p)
+    {
+      work += f.fx[p] * (ahead.x[p] - behind.x[p]) + f.fy[p] * (ahead.y[p] - behind.y[p]) +
+        f.fz[p] * (ahead.z[p] - behind.z[p]);
+    }
+    loop.push_back({ x, -work / (2.0 * h) / area });
+  }
+  return loop;
+}
+
+/// The loop's force at x on the first rising (loading) or falling (unloading)
+/// pass; NaN when the path does not pass there.
+inline double loopValueAt(const std::vector<LoopPoint>& loop, double x, bool loading, double step)
+{
+  for (std::size_t n = 1; n < loop.size(); ++n)
+  {
+    const bool rising = loop[n].x > loop[n - 1].x;
+    if (rising == loading && std::abs(loop[n].x - x) < 0.5 * step)
+    {
+      return loop[n].force;
+    }
+  }
+  return NAN;
+}
+
+/// Work done on the material over the loop (trapezoid rule): > 0 is dissipated.
+inline double loopWork(const std::vector<LoopPoint>& loop)
+{
+  double work = 0.0;
+  for (std::size_t n = 1; n < loop.size(); ++n)
+  {
+    work += 0.5 * (loop[n].force + loop[n - 1].force) * (loop[n].x - loop[n - 1].x);
+  }
+  return work;
 }
 
 } // namespace fixtures

@@ -175,6 +175,7 @@ void testBadInput()
     { "BendingRigidity", [](vtkClothSimulation* s, double v) { s->SetBendingRigidity(0, v); }, true },
     { "BendingHysteresis", [](vtkClothSimulation* s, double v) { s->SetBendingHysteresis(v, 0); }, true },
     { "ShearRigidity", [](vtkClothSimulation* s, double v) { s->SetShearRigidity(v); }, true },
+    { "ShearHysteresis", [](vtkClothSimulation* s, double v) { s->SetShearHysteresis(v); }, true },
     { "ViscousDamping", [](vtkClothSimulation* s, double v) { s->SetViscousDamping(v); }, true },
     { "Scene", [](vtkClothSimulation* s, double v) { s->SetScene(std::isnan(v) ? 7 : static_cast<int>(v) - 1); }, true },
     { "C3", [](vtkClothSimulation* s, double v) { s->SetC3(v); }, true },
@@ -229,6 +230,7 @@ void testMaterialFile()
   typed->SetBendingRigidity(0.2 * 9.80665e-5, 0.2 * 9.80665e-5); // B = 0.2 gf cm^2/cm
   typed->SetBendingHysteresis(0.2 * 9.80665e-3, 0.2 * 9.80665e-3); // 2HB = 0.2 gf cm/cm
   typed->SetShearRigidity(1.5 * 0.980665 * 180.0 / 3.14159265358979323846); // G = 1.5 gf/cm/deg
+  typed->SetShearHysteresis(2.0 * 0.980665);                                  // 2HG = 2 gf/cm
   typed->UpdateTimeStep(0.2);
   CHECK(field(fromFile, "StepCount") == field(typed, "StepCount"), "same steps from file and properties");
   CHECK(std::abs(fromFile->GetOutput()->GetBounds()[4] - typed->GetOutput()->GetBounds()[4]) < 1e-12,

@@ -10,8 +10,8 @@ checks = support.Checks()
 
 NAN = float("nan")
 # property -> (good value, bad values); zero is legal for StretchDamping,
-# BendingRigidity, BendingHysteresis, ShearRigidity, ViscousDamping, C3, Gravity
-# and Wind.
+# BendingRigidity, BendingHysteresis, ShearRigidity, ShearHysteresis,
+# ViscousDamping, C3, Gravity and Wind.
 cases = {
     "Spacing": (1.0 / 16, [NAN, -1.0, 0.0]),
     "ArealDensity": (0.2, [NAN, -1.0, 0.0]),
@@ -26,6 +26,7 @@ cases = {
     "BendingRigidity": ([0.0, 0.0], [[NAN, 0.0], [0.0, -1.0]]),
     "BendingHysteresis": ([0.0, 0.0], [[NAN, 0.0], [0.0, -1.0]]),
     "ShearRigidity": (0.0, [NAN, -1.0]),
+    "ShearHysteresis": (0.0, [NAN, -1.0]),
     "ViscousDamping": (0.0, [NAN, -1.0]),
     "Scene": (0, [5, -1]),
     "C3": (0.0, [NAN, -1.0]),
