@@ -1,6 +1,7 @@
 // Assembly of the per-particle force (section 4, "particle_forces"): gravity, the
 // stretch/compression segments of eq. 6, 7, 18 and their damping (section 4.1),
-// bending (eq. 11-14, 19) and shearing (eq. 15, 17, 20), both elastic so far, air
+// bending (eq. 11-14, 19) and shearing (eq. 15, 17, 20) with their hysteresis
+// (sections 3.3, 4.2; the branch state is in ClothState), air
 // resistance (eq. 21), and an optional viscous damping -alpha m v.
 // Assembly gathers: each particle sums the segments to its four neighbours itself,
 // so threads never write the same memory and the result does not depend on the

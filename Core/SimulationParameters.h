@@ -39,7 +39,7 @@ struct ModelParameters
   double stretchDamping = 0.9;   // StretchDamping, decay rate of stretch oscillations (section 4.1), 1/s
   Vec3 gravity{ 0.0, 0.0, -9.81 }; // Gravity, m/s^2 (z is up)
   // Bending rigidity B per unit width of the weft and warp yarns (KES B), N m;
-  // 0 leaves the yarns free to fold. Elastic (linear M = B K) so far.
+  // 0 leaves the yarns free to fold. The elastic part of the moment, B K.
   double bendingRigidityWeft = 0.0;
   double bendingRigidityWarp = 0.0;
   // Bending hysteresis width 2HB (KES) of the weft and warp yarns, N m per m of
@@ -49,7 +49,7 @@ struct ModelParameters
   double bendingHysteresisWarp = 0.0;
   double bendingHysteresisTransition = 10.0;
   // Shear rigidity G of the weave (KES G), N/m per radian of shear angle; 0
-  // leaves the weave free to shear. Elastic (linear F = G phi) so far.
+  // leaves the weave free to shear. The elastic part of the shear force, G phi.
   double shearRigidity = 0.0;
   // Shear hysteresis width 2HG (KES, at 0.5 degrees), N/m; 0 is elastic.
   // Transition angle phit of its branches, rad (0.1 degree by default).

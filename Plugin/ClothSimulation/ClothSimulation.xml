@@ -3,7 +3,7 @@
     <SourceProxy name="ClothSimulation" class="vtkClothSimulation" label="Cloth Simulation">
       <Documentation
         short_help="Particle cloth simulation (Breen/Kawabata particle model)."
-        long_help="Simulates a cloth with the particle model of 'Practical clothes modeling and simulation': particles at yarn crossings, stretch and compression wells (eq. 6, 7, 18) with stretch damping (section 4.1), elastic bending (eq. 11-14, 19) and shearing (eq. 15, 17, 20), gravity, air resistance (eq. 21), explicit Euler with an adaptive (CFL) time step.">
+        long_help="Simulates a cloth with the particle model of 'Practical clothes modeling and simulation': particles at yarn crossings, stretch and compression wells (eq. 6, 7, 18) with stretch damping (section 4.1), bending (eq. 11-14, 19) and shearing (eq. 15, 17, 20) with their KES hysteresis loops (sections 3.3, 4.2), gravity, air resistance (eq. 21), explicit Euler with an adaptive (CFL) time step.">
         A time-aware source: it advertises time steps 0, OutputInterval, ..., Duration.
         Playing forward advances the cached simulation incrementally; stepping back in
         time or changing any property restarts it from t = 0. SI units throughout
@@ -99,7 +99,8 @@
           Bending rigidity B per unit width of the weft and the warp yarns (the KES B), in
           N m (0 or more; 1 gf cm^2/cm = 9.80665e-5 N m). Each hinge of three particles
           along a yarn stores the energy sigma^2 B K^2 / 2 with the curvature
-          K = 2 cos(theta/2) / sigma of the paper's Figure 3 (elastic, M = B K).
+          K = 2 cos(theta/2) / sigma of the paper's Figure 3: the elastic part B K of the
+          moment (Bending Hysteresis adds the loop).
         </Documentation>
       </DoubleVectorProperty>
 
@@ -123,7 +124,8 @@
           Shear rigidity G of the weave (the KES G), in N/m per radian of shear angle (0
           or more; 1 gf/cm/degree = 56.19 N/m per radian). Each of the four quadrant
           angles around a particle stores G sigma^2 phi^2 / 8, phi its departure from
-          90 degrees (elastic, F = G phi).
+          90 degrees: the elastic part G phi of the shear force (Shear Hysteresis adds the
+          loop).
         </Documentation>
       </DoubleVectorProperty>
 

@@ -106,7 +106,8 @@ public:
 
   ///@{
   /// Bending rigidity B per unit width of the weft and warp yarns (KES B), N m
-  /// (>= 0; 1 gf cm^2/cm = 9.80665e-5 N m). Elastic: M = B K. Default 0 0.
+  /// (>= 0; 1 gf cm^2/cm = 9.80665e-5 N m): the elastic part B K of the moment
+  /// (BendingHysteresis adds the loop). Default 0 0.
   vtkSetVector2Macro(BendingRigidity, double);
   vtkGetVector2Macro(BendingRigidity, double);
   ///@}
@@ -122,7 +123,8 @@ public:
 
   ///@{
   /// Shear rigidity G of the weave (KES G), N/m per radian (>= 0; 1 gf/cm/degree
-  /// = 56.19 N/m per radian). Elastic: F = G phi. Default 0.
+  /// = 56.19 N/m per radian): the elastic part G phi of the shear force
+  /// (ShearHysteresis adds the loop). Default 0.
   vtkSetMacro(ShearRigidity, double);
   vtkGetMacro(ShearRigidity, double);
   ///@}
