@@ -110,8 +110,8 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
         const Vec3 centre = position(p);
         // The term's share of the stiffness bound, for each of its particles
         // (Gershgorin with the lightest of them: 1/m + 1/sqrt(m m') <= 2/m_min).
-        auto share = [&](double bound, std::size_t a, std::size_t b) {
-          t.omegaSquared += 2.0 * bound / std::min({ m[a], m[p], m[b] });
+        auto share = [&](double& slot, double bound, std::size_t a, std::size_t b) {
+          slot += 2.0 * bound / std::min({ m[a], m[p], m[b] });
         };
         // A weft hinge stands for a strip of cloth sigma wide, half of that on the
         // first and last row (like the particle masses); likewise a warp hinge on
@@ -123,14 +123,15 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
           normal = gridNormal(s, i, j);
         }
         // The hysteretic moment (2HB/2) s of a hinge, scaled by its width share.
-        auto hysteresis = [&](std::size_t a, std::size_t b, double width, double branch, Vec3* slots) {
+        auto hysteresis = [&](std::size_t a, std::size_t b, double width, double branch, Vec3* slots,
+                            double& omegaSlot) {
           const double half = 0.5 * width;
           const HysteresisForces f =
             bendingHysteresisForces(armPair(position(a), centre, position(b)), normal, half * branch,
               2.0 * half * hysteresisSlope, sigma); // dM/dK <= 2 (2HB/2) / Kt
           slots[0] += f.onFirst;
           slots[1] += f.onSecond;
-          share(f.stiffnessBound, a, b);
+          share(omegaSlot, f.stiffnessBound, a, b);
         };
         const double weftShare = (i == 0 || i == ny - 1) ? 0.5 : 1.0;
         const double warpShare = (j == 0 || j == nx - 1) ? 0.5 : 1.0;
@@ -142,15 +143,17 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
           t.weftHinge[1] += h.onSecond;
           weftCurvature = h.curvature;
           acc.bendingEnergy += h.energy;
-          share(h.stiffnessBound, p - 1, p + 1);
+          share(t.weftOmegaSquared, h.stiffnessBound, p - 1, p + 1);
         }
         if (weftHysteresis && j > 0 && j + 1 < nx)
         {
-          hysteresis(p - 1, p + 1, weftShare * model.bendingHysteresisWeft, s.weftBranch[p], t.weftHinge);
+          hysteresis(p - 1, p + 1, weftShare * model.bendingHysteresisWeft, s.weftBranch[p], t.weftHinge,
+            t.weftOmegaSquared);
         }
         if (warpHysteresis && i > 0 && i + 1 < ny)
         {
-          hysteresis(p - row, p + row, warpShare * model.bendingHysteresisWarp, s.warpBranch[p], t.warpHinge);
+          hysteresis(p - row, p + row, warpShare * model.bendingHysteresisWarp, s.warpBranch[p], t.warpHinge,
+            t.warpOmegaSquared);
         }
         if (bendWarp > 0.0 && i > 0 && i + 1 < ny)
         {
@@ -160,7 +163,7 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
           t.warpHinge[1] += h.onSecond;
           warpCurvature = h.curvature;
           acc.bendingEnergy += h.energy;
-          share(h.stiffnessBound, p - row, p + row);
+          share(t.warpOmegaSquared, h.stiffnessBound, p - row, p + row);
         }
         double angleSum = 0.0;
         int quadrants = 0;
@@ -181,7 +184,7 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
             acc.shearEnergy += q.energy;
             angleSum += std::abs(q.angle);
             ++quadrants;
-            share(q.stiffnessBound, arms[k].first, arms[k].second);
+            share(t.quadrantOmegaSquared[k], q.stiffnessBound, arms[k].first, arms[k].second);
             if (shearHysteresis)
             {
               const ShearHysteresisForces h = shearHysteresisForces(
@@ -189,7 +192,7 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
                 halfShearWidth * s.quadrantBranch[4 * p + k], shearSlope, sigma);
               t.quadrant[k][0] += h.onFirst;
               t.quadrant[k][1] += h.onSecond;
-              share(h.stiffnessBound, arms[k].first, arms[k].second);
+              share(t.quadrantOmegaSquared[k], h.stiffnessBound, arms[k].first, arms[k].second);
             }
           }
         }
@@ -274,33 +277,32 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
           reaction += q[0] + q[1];
         }
         force -= reaction;
-        omegaSquared += own.omegaSquared;
-        // Neighbours' terms with p as an arm end (see CentreTerms for the slots).
-        // Their whole stiffness share is added, including terms p is not part
-        // of: an over-estimate, so still a bound.
+        omegaSquared += own.totalOmegaSquared();
+        // Neighbours' terms with p as an arm end (see CentreTerms for the slots),
+        // with the stiffness shares of exactly those terms.
         if (hasEast)
         {
           const CentreTerms& t = terms[p + 1]; // p is its west end
           force += t.weftHinge[0] + t.quadrant[1][1] + t.quadrant[2][0];
-          omegaSquared += t.omegaSquared;
+          omegaSquared += t.weftOmegaSquared + t.quadrantOmegaSquared[1] + t.quadrantOmegaSquared[2];
         }
         if (hasWest)
         {
           const CentreTerms& t = terms[p - 1]; // p is its east end
           force += t.weftHinge[1] + t.quadrant[0][0] + t.quadrant[3][1];
-          omegaSquared += t.omegaSquared;
+          omegaSquared += t.weftOmegaSquared + t.quadrantOmegaSquared[0] + t.quadrantOmegaSquared[3];
         }
         if (hasNorth)
         {
           const CentreTerms& t = terms[p + row]; // p is its south end
           force += t.warpHinge[0] + t.quadrant[2][1] + t.quadrant[3][0];
-          omegaSquared += t.omegaSquared;
+          omegaSquared += t.warpOmegaSquared + t.quadrantOmegaSquared[2] + t.quadrantOmegaSquared[3];
         }
         if (hasSouth)
         {
           const CentreTerms& t = terms[p - row]; // p is its north end
           force += t.warpHinge[1] + t.quadrant[0][1] + t.quadrant[1][0];
-          omegaSquared += t.omegaSquared;
+          omegaSquared += t.warpOmegaSquared + t.quadrantOmegaSquared[0] + t.quadrantOmegaSquared[1];
         }
       }
 

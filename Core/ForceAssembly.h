@@ -26,7 +26,17 @@ struct CentreTerms
   Vec3 weftHinge[2];   // on the west and east neighbours
   Vec3 warpHinge[2];   // on the south and north neighbours
   Vec3 quadrant[4][2]; // east-north, north-west, west-south, south-east: on arm 1, arm 2
-  double omegaSquared; // each term's share of the stiffness bound, rad^2/s^2, summed
+  // Each term's share of the stiffness bound, rad^2/s^2, added to every particle
+  // the term acts on.
+  double weftOmegaSquared;
+  double warpOmegaSquared;
+  double quadrantOmegaSquared[4];
+
+  double totalOmegaSquared() const
+  {
+    return weftOmegaSquared + warpOmegaSquared + quadrantOmegaSquared[0] + quadrantOmegaSquared[1] +
+      quadrantOmegaSquared[2] + quadrantOmegaSquared[3];
+  }
 };
 
 struct ForceField
