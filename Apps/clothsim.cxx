@@ -36,11 +36,12 @@ namespace
 
 const char* const Usage = R"(usage: clothsim [options]
 
-Simulates a scene headless. hanging (the default) writes a ParaView .pvd time
-series; cantilever runs the virtual cantilever bending test (Peirce, ASTM D1388)
+Simulates a scene headless. hanging (the default) and wave (a free sheet
+released from a sine wave, Figures 11/14; use --gravity 0 0 0) write a ParaView
+.pvd time series; cantilever runs the virtual cantilever bending test (Peirce, ASTM D1388)
 on a strip clamped at one end and reports its bending length.
 
-  --scene NAME              hanging (default) | cantilever
+  --scene NAME              hanging (default) | wave | cantilever
   --resolution NX NY        particles along x (weft) and z (warp), default 65 65
   --spacing M               rest distance between particles, m (default 0.015625)
   --material FILE.kes       KES material file (Data/materials/): its W, B, 2HB,
@@ -58,6 +59,7 @@ on a strip clamped at one end and reports its bending length.
   --shear-hysteresis W      shear hysteresis width 2HG, N/m (default 0)
   --c3 KG_M3                air resistance coefficient C3, kg/m^3 (default 0)
   --wind X Y Z              air velocity, m/s (default 0 0 0)
+  --gravity X Y Z           m/s^2 (default 0 0 -9.81)
   --pinning NAME            none | corners | edge (default corners)
   --duration S              simulated time, s (default 2)
   --output-interval S       time between written frames, s (default 0.04)
@@ -157,9 +159,17 @@ Options parse(int argc, char* argv[], vtkClothSimulation* source)
     else if (a == "--scene")
     {
       options.scene = value(a);
-      if (options.scene != "hanging" && options.scene != "cantilever")
+      if (options.scene == "hanging")
       {
-        throw UsageError("unknown scene '" + options.scene + "' (available: hanging, cantilever)");
+        source->SetScene(vtkClothSimulation::SCENE_HANGING);
+      }
+      else if (options.scene == "wave")
+      {
+        source->SetScene(vtkClothSimulation::SCENE_WAVE);
+      }
+      else if (options.scene != "cantilever")
+      {
+        throw UsageError("unknown scene '" + options.scene + "' (available: hanging, wave, cantilever)");
       }
     }
     else if (a == "--resolution")
@@ -218,6 +228,13 @@ Options parse(int argc, char* argv[], vtkClothSimulation* source)
       const double y = parseNumber(a, value(a));
       const double z = parseNumber(a, value(a));
       source->SetWind(x, y, z);
+    }
+    else if (a == "--gravity")
+    {
+      const double x = parseNumber(a, value(a));
+      const double y = parseNumber(a, value(a));
+      const double z = parseNumber(a, value(a));
+      source->SetGravity(x, y, z);
     }
     else if (a == "--pinning")
     {
@@ -539,6 +556,7 @@ int main(int argc, char* argv[])
             << ", \"wall_s_per_simulated_s\": "
             << jsonNumber(wall / fieldValue(last, "SimulationTime"))
             << ", \"max_strain\": " << jsonNumber(fieldValue(last, "MaxStrain"))
+            << ", \"flatness_deviation_m\": " << jsonNumber(fieldValue(last, "FlatnessDeviation"))
             << ", \"peak_strain\": " << jsonNumber(reporter.peakStrain)
             << ", \"min_z\": " << jsonNumber(bounds[4])
             << ", \"kinetic_energy_J\": " << jsonNumber(fieldValue(last, "KineticEnergy"))

@@ -12,7 +12,8 @@ add_library(ClothCore
   HysteresisState.cxx
   Material.cxx
   Simulation.cxx
-  SimulationParameters.cxx)
+  SimulationParameters.cxx
+  WaveScene.cxx)
 target_include_directories(ClothCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ClothCore PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
 target_compile_options(ClothCore PRIVATE -Wall -Wextra)

@@ -6,6 +6,7 @@
 #include "ExplicitEuler.h"
 #include "CantileverScene.h"
 #include "HangingScene.h"
+#include "WaveScene.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,11 +16,26 @@
 namespace cloth
 {
 
+namespace
+{
+ClothState makeScene(const SceneParameters& scene, const ModelParameters& model)
+{
+  switch (scene.kind)
+  {
+    case SceneKind::Cantilever:
+      return makeCantileverStrip(scene, model);
+    case SceneKind::Wave:
+      return makeWaveSheet(scene, model);
+    case SceneKind::Hanging:
+      break;
+  }
+  return makeHangingCloth(scene, model);
+}
+} // namespace
+
 Simulation::Simulation(
   const SceneParameters& scene, const ModelParameters& model, const StepControl& control)
-  : Simulation(scene.kind == SceneKind::Cantilever ? makeCantileverStrip(scene, model)
-                                                  : makeHangingCloth(scene, model),
-      model, control)
+  : Simulation(makeScene(scene, model), model, control)
 {
 }
 

@@ -35,10 +35,14 @@ void requirePositive(const char* name, double value, bool zeroAllowed)
 void validate(const SceneParameters& scene)
 {
   validateGrid(ClothGrid{ scene.nx, scene.ny, scene.spacing });
-  if (scene.kind != SceneKind::Hanging && scene.kind != SceneKind::Cantilever)
+  if (scene.kind != SceneKind::Hanging && scene.kind != SceneKind::Cantilever &&
+    scene.kind != SceneKind::Wave)
   {
-    throw std::invalid_argument("Scene must be 0 (hanging cloth) or 1 (cantilever strip)");
+    throw std::invalid_argument(
+      "Scene must be 0 (hanging cloth), 1 (cantilever strip) or 2 (wave to plane)");
   }
+  requirePositive("waveLength", scene.waveLength, true);
+  requirePositive("waveAmplitude", scene.waveAmplitude, true);
   if (scene.kind == SceneKind::Cantilever && scene.nx < 4)
   {
     throw std::invalid_argument("Resolution: the cantilever strip needs at least 4 particles "

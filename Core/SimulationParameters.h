@@ -20,7 +20,8 @@ enum class Pinning
 enum class SceneKind
 {
   Hanging = 0,   // a cloth hanging in the x-z plane from its top row (HangingScene.h)
-  Cantilever = 1 // a horizontal strip clamped at one end (CantileverScene.h)
+  Cantilever = 1, // a horizontal strip clamped at one end (CantileverScene.h)
+  Wave = 2        // a free sheet released from a sinusoidal shape (WaveScene.h)
 };
 
 struct SceneParameters
@@ -30,6 +31,8 @@ struct SceneParameters
   int ny = 65;                   // Resolution[1], particles along the warp (z; y for the strip)
   double spacing = 1.0 / 64.0;   // Spacing, rest distance sigma in m (1 m x 1 m by default)
   Pinning pinning = Pinning::TopCorners; // hanging scene only
+  double waveLength = 0.0;     // wave scene, m; 0 = half the sheet's length
+  double waveAmplitude = 0.0;  // wave scene, m; 0 = a tenth of the wavelength
 };
 
 struct ModelParameters

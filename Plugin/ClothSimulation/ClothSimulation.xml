@@ -18,6 +18,7 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Hanging Cloth" />
           <Entry value="1" text="Cantilever Strip" />
+          <Entry value="2" text="Wave To Plane" />
         </EnumerationDomain>
         <Documentation>
           Hanging Cloth: the cloth hangs in the x-z plane (z up) from its top row, pinned as
@@ -25,7 +26,12 @@
           Peirce): a horizontal strip along x clamped by its first two columns, overhang
           (Resolution[0] - 2) x Spacing; the output adds TipAngle (degrees), BendingLength
           (Peirce's c, m) and ExpectedBendingLength ((B/W)^(1/3), m), which agree once the
-          strip is at rest (set ViscousDamping to settle it).
+          strip is at rest (set ViscousDamping to settle it). Wave To Plane (Figures 11 and
+          14): a free sheet in the x-y plane released from two periods of a sine along x
+          (amplitude a tenth of the wavelength); the output adds FlatnessDeviation (m, rms
+          distance from the best-fit plane): it goes to 0 without Bending Hysteresis and
+          stays, growing with the loop width, with it. Set Gravity to 0 0 0 to watch it
+          in place.
         </Documentation>
       </IntVectorProperty>
 

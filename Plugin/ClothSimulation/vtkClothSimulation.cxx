@@ -6,6 +6,7 @@
 
 #include "CantileverScene.h"
 #include "Simulation.h"
+#include "WaveScene.h"
 #include "vtkClothSimulationParameters.h"
 
 #include "vtkCellArray.h"
@@ -65,7 +66,7 @@ vtkSmartPointer<vtkDoubleArray> vectorArray(
 }
 
 /// The cloth as a quad mesh with its per-particle and global results.
-void fillOutput(const cloth::Simulation& sim, bool cantilever, vtkPolyData* output)
+void fillOutput(const cloth::Simulation& sim, int scene, vtkPolyData* output)
 {
   const cloth::ClothState& s = sim.state();
   const cloth::ForceField& f = sim.forces();
@@ -145,7 +146,11 @@ void fillOutput(const cloth::Simulation& sim, bool cantilever, vtkPolyData* outp
   addScalar(fd, "ShearEnergy", summary.shearEnergy);
   addScalar(fd, "GravityEnergy", summary.gravityEnergy);
   addScalar(fd, "MaxStrain", summary.strainMax);
-  if (cantilever)
+  if (scene == vtkClothSimulation::SCENE_WAVE)
+  {
+    addScalar(fd, "FlatnessDeviation", cloth::flatnessDeviation(s));
+  }
+  if (scene == vtkClothSimulation::SCENE_CANTILEVER)
   {
     // Peirce's reading of the droop; meaningful once the strip is at rest.
     const double angle = cloth::cantileverTipAngle(s);
@@ -321,7 +326,7 @@ int vtkClothSimulation::RequestData(
   }
   this->StepsComputed += sim.state().stepCount - stepsBefore;
 
-  fillOutput(sim, this->Scene == SCENE_CANTILEVER, output);
+  fillOutput(sim, this->Scene, output);
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), sim.state().time);
   return 1;
 }

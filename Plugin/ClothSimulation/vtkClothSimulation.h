@@ -39,7 +39,8 @@ public:
   enum SceneType
   {
     SCENE_HANGING = 0,   // the cloth hangs in the x-z plane from its top row
-    SCENE_CANTILEVER = 1 // a horizontal strip clamped at x = 0 (ASTM D1388)
+    SCENE_CANTILEVER = 1, // a horizontal strip clamped at x = 0 (ASTM D1388)
+    SCENE_WAVE = 2        // a free sheet released from a sine wave (Figures 11, 14)
   };
 
   /// Pinning choices (values of the Pinning property).
@@ -59,7 +60,10 @@ public:
   ///@{
   /// SCENE_HANGING (default) or SCENE_CANTILEVER: a strip along x clamped by its
   /// first two columns (overhang (Resolution[0] - 2) Spacing), for which the
-  /// output adds TipAngle (degrees), BendingLength and ExpectedBendingLength (m).
+  /// output adds TipAngle (degrees), BendingLength and ExpectedBendingLength (m);
+  /// or SCENE_WAVE: a free sheet in the x-y plane released from two periods of a
+  /// sine along x (amplitude a tenth of the wavelength), for which the output
+  /// adds FlatnessDeviation (m, rms distance from the best-fit plane).
   vtkSetMacro(Scene, int);
   vtkGetMacro(Scene, int);
   ///@}

@@ -14,7 +14,8 @@ add_executable(ClothCoreTests
   TestParameters.cxx
   TestShearForce.cxx
   TestShearHysteresis.cxx
-  TestStretchForce.cxx)
+  TestStretchForce.cxx
+  TestWaveScene.cxx)
 target_link_libraries(ClothCoreTests PRIVATE ClothCore GTest::gtest_main OpenMP::OpenMP_CXX)
 target_compile_definitions(ClothCoreTests PRIVATE "CLOTH_DATA_DIR=\"${CMAKE_SOURCE_DIR}/Data\"")
 gtest_discover_tests(ClothCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)

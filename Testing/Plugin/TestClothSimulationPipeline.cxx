@@ -217,6 +217,27 @@ void testBadInput()
   CHECK(source->GetCachedTime() == 0.0, "the cached state is rolled back to the last good time");
 }
 
+void testWaveScene()
+{
+  // The wave-to-plane sheet flattens (elastic bending, no loop): its deviation
+  // from flat, reported as field data, shrinks.
+  auto source = vtkSmartPointer<vtkClothSimulation>::New();
+  source->SetScene(vtkClothSimulation::SCENE_WAVE);
+  source->SetResolution(17, 3);
+  source->SetSpacing(0.005);
+  source->SetGravity(0, 0, 0);
+  source->SetBendingRigidity(2e-5, 2e-5);
+  source->SetViscousDamping(100.0);
+  source->SetDuration(0.5);
+  source->SetOutputInterval(0.25);
+  source->UpdateTimeStep(0.0);
+  const double initial = field(source, "FlatnessDeviation");
+  source->UpdateTimeStep(0.5);
+  const double later = field(source, "FlatnessDeviation");
+  CHECK(initial > 1e-3 && later < 0.5 * initial,
+    "wave flattens: deviation " << initial << " m -> " << later << " m");
+}
+
 void testMaterialFile()
 {
   // A material file stands in for the fabric properties: the same numbers typed
@@ -281,6 +302,7 @@ int TestClothSimulationPipeline(int, char*[])
   testOutput();
   testCantileverScene();
   testMaterialFile();
+  testWaveScene();
   testBadInput();
   std::cout << (failures == 0 ? "all checks passed" : "checks failed: ") << (failures ? std::to_string(failures) : "") << "\n";
   return failures == 0 ? 0 : 1;
