@@ -6,6 +6,8 @@
 #include "vtkClothSimulationParameters.h"
 
 #include "CantileverTest.h"
+#include "KesLoopFit.h"
+#include "KesUnits.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkDataArray.h"
@@ -70,6 +72,9 @@ on a strip clamped at one end and reports its bending length.
   --output FILE.pvd         where to write (default results/<scene>.pvd)
   --no-output               simulate without writing files
   --quiet                   no progress lines on stderr
+  --fit-loop FILE.csv       fit the two-line hysteresis model to a measured KES
+                            loop (format in Core/KesLoopFit.h) and print B and
+                            2HB (or G and 2HG) with the fit error; no simulation
   --help                    this text
 
 cantilever scene (uses --bending-rigidity, --areal-density, --c0, the step
@@ -131,6 +136,7 @@ struct Options
   bool quiet = false;
   int threads = 0;
   bool outputGiven = false;
+  std::string fitLoop; // --fit-loop: fit a KES loop instead of simulating
   double overhang = 0.0; // cantilever: 0 = 2 (B/W)^(1/3)
   int segments = 24;     // cantilever resolution
 };
@@ -151,7 +157,11 @@ Options parse(int argc, char* argv[], vtkClothSimulation* source)
   for (; k < args.size(); ++k)
   {
     const std::string& a = args[k];
-    if (a == "--help" || a == "-h")
+    if (a == "--fit-loop")
+    {
+      options.fitLoop = value(a);
+    }
+    else if (a == "--help" || a == "-h")
     {
       std::cout << Usage;
       std::exit(0);
@@ -413,6 +423,34 @@ void onSourceEvent(vtkObject*, unsigned long event, void* clientData, void* call
   }
 }
 
+/// Fits a KES loop CSV and prints the fit as JSON, in SI and KES units.
+int fitLoop(const std::string& path)
+{
+  cloth::KesLoopFit fit;
+  try
+  {
+    fit = cloth::fitKesLoop(path);
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "clothsim: error: " << e.what() << "\n";
+    return 1;
+  }
+  const double rigidityKes =
+    fit.rigidity / (fit.bending ? cloth::kes::bendingRigidity(1.0) : cloth::kes::shearRigidity(1.0));
+  const double widthKes =
+    fit.width / (fit.bending ? cloth::kes::bendingMoment(1.0) : cloth::kes::forcePerLength(1.0));
+  std::cout << "{\"loop\": " << jsonString(path) << ", \"kind\": \"" << (fit.bending ? "bending" : "shear")
+            << "\", \"points\": " << fit.points << ", \""
+            << (fit.bending ? "B_N_m\": " : "G_N_per_m_rad\": ") << jsonNumber(fit.rigidity) << ", \""
+            << (fit.bending ? "B_gf_cm2_per_cm\": " : "G_gf_per_cm_deg\": ") << jsonNumber(rigidityKes)
+            << ", \"" << (fit.bending ? "2HB_N\": " : "2HG_N_per_m\": ") << jsonNumber(fit.width)
+            << ", \"" << (fit.bending ? "2HB_gf_cm_per_cm\": " : "2HG_gf_per_cm\": ") << jsonNumber(widthKes)
+            << ", \"rms_error\": " << jsonNumber(fit.rmsError)
+            << ", \"max_error\": " << jsonNumber(fit.maxError) << "}" << std::endl;
+  return 0;
+}
+
 /// The virtual cantilever test on the Core, with the source's parameters.
 int runCantilever(const Options& options, vtkClothSimulation* source, int threads)
 {
@@ -467,6 +505,10 @@ int main(int argc, char* argv[])
   {
     std::cerr << "clothsim: " << e.what() << "\n";
     return 2;
+  }
+  if (!options.fitLoop.empty())
+  {
+    return fitLoop(options.fitLoop);
   }
   if (options.threads > 0)
   {

@@ -10,6 +10,7 @@ add_library(ClothCore
   ForceAssembly.cxx
   HangingScene.cxx
   HysteresisState.cxx
+  KesLoopFit.cxx
   Material.cxx
   Simulation.cxx
   SimulationParameters.cxx

@@ -2,6 +2,7 @@
 #include "Material.h"
 
 #include "KesUnits.h"
+#include "TextParsing.h"
 
 #include <cmath>
 #include <fstream>
@@ -14,17 +15,6 @@ namespace cloth
 
 namespace
 {
-
-std::string trim(const std::string& s)
-{
-  const std::size_t first = s.find_first_not_of(" \t\r");
-  if (first == std::string::npos)
-  {
-    return "";
-  }
-  const std::size_t last = s.find_last_not_of(" \t\r");
-  return s.substr(first, last - first + 1);
-}
 
 /// A numeric key: its accepted units, each with the factor to SI.
 struct Quantity

@@ -10,6 +10,7 @@ add_executable(ClothCoreTests
   TestClothGrid.cxx
   TestForceAssembly.cxx
   TestHangingCloth.cxx
+  TestKesLoopFit.cxx
   TestMaterial.cxx
   TestParameters.cxx
   TestShearForce.cxx

@@ -54,3 +54,9 @@ set_tests_properties(Apps.ClothsimCantilever PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME Apps.ClothsimCantileverNeedsRigidity COMMAND clothsim --scene cantilever)
 set_tests_properties(Apps.ClothsimCantileverNeedsRigidity PROPERTIES PASS_REGULAR_EXPRESSION
   "BendingRigidity \\(weft\\) must be > 0")
+
+# Fitting a KES loop: the shipped synthetic cotton loop gives the paper's lines back.
+add_test(NAME Apps.ClothsimFitLoop
+  COMMAND clothsim --fit-loop "${CMAKE_SOURCE_DIR}/Data/materials/cotton-bending-loop.csv")
+set_tests_properties(Apps.ClothsimFitLoop PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"kind\": \"bending\".*\"B_gf_cm2_per_cm\": 0\\.2(000|[0-9]*e-)?[0-9]*, .*\"2HB_gf_cm_per_cm\": 0\\.(2|19999)[0-9]*")

@@ -1,0 +1,36 @@
+// Fitting the paper's piecewise-linear loop (section 4.2, Figure 12: the two
+// lines f = kx - d and f = kx + d) to a measured KES loop given as CSV. The
+// model is y = slope x + half s, s = +1 on the loading rows (x increasing) and
+// -1 on the unloading rows (x decreasing): a linear least-squares fit in (slope,
+// half), giving the KES rigidity (B or G) and hysteresis width (2HB or 2HG =
+// 2 half), with the fit's rms and largest residual.
+//
+// CSV format: a header naming the two quantities with their units in brackets
+// and a branch column, then one row per point:
+//   curvature [1/cm], moment [gf*cm/cm], branch      (bending; or [1/m], [N])
+//   angle [deg], force [gf/cm], branch               (shear; or [rad], [N/m])
+// with branch "loading" or "unloading". Rows of one branch must move in its
+// direction (a loading row's x above the previous loading row's, unless it starts
+// a new sweep after an unloading row).
+#pragma once
+
+#include <string>
+
+namespace cloth
+{
+
+struct KesLoopFit
+{
+  bool bending = true;   // curvature/moment (bending) or angle/force (shear)
+  double rigidity = 0.0; // B in N m, or G in N/m per rad
+  double width = 0.0;    // 2HB in N, or 2HG in N/m
+  double rmsError = 0.0; // rms residual, N (bending) or N/m (shear)
+  double maxError = 0.0; // largest residual, same unit
+  int points = 0;
+};
+
+/// Reads and fits a loop file; throws std::invalid_argument naming the file and
+/// line for a malformed, empty or non-monotone file or an unknown unit.
+KesLoopFit fitKesLoop(const std::string& path);
+
+} // namespace cloth
