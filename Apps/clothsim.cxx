@@ -8,6 +8,7 @@
 #include "CantileverTest.h"
 #include "KesLoopFit.h"
 #include "KesUnits.h"
+#include "TextParsing.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkDataArray.h"
@@ -94,17 +95,8 @@ struct UsageError : std::runtime_error
 
 double parseNumber(const std::string& option, const std::string& text)
 {
-  std::size_t used = 0;
   double value = 0.0;
-  try
-  {
-    value = std::stod(text, &used);
-  }
-  catch (const std::exception&)
-  {
-    used = 0;
-  }
-  if (used == 0 || used != text.size())
+  if (!cloth::parseWholeNumber(text, value))
   {
     throw UsageError(option + " expects a number, got '" + text + "'");
   }

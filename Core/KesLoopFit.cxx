@@ -45,17 +45,8 @@ std::pair<std::string, std::string> nameAndUnit(const std::string& cell)
 
 double parseCell(const std::string& cell, const std::string& where, const char* what)
 {
-  std::size_t used = 0;
   double value = 0.0;
-  try
-  {
-    value = std::stod(cell, &used);
-  }
-  catch (const std::exception&)
-  {
-    used = 0;
-  }
-  if (used == 0 || used != cell.size() || !std::isfinite(value))
+  if (!parseWholeNumber(cell, value) || !std::isfinite(value))
   {
     throw std::invalid_argument(where + what + " '" + cell + "' is not a finite number");
   }
