@@ -33,11 +33,11 @@ struct HingeResponse
   double stiffnessBound;
 };
 
-/// Elastic hinge: centre at c, ends a and b (m), rigidity B (N m), rest spacing
-/// sigma (m, only for the reported curvature). Ends must not coincide with c.
-inline HingeResponse hingeResponse(const Vec3& a, const Vec3& c, const Vec3& b, double rigidity, double sigma)
+/// Elastic hinge with arms from its centre to its two ends (ArmPair.h; ends
+/// must not coincide with the centre), rigidity B (N m), rest spacing sigma (m,
+/// only for the reported curvature).
+inline HingeResponse hingeResponse(const ArmPair& arms, double rigidity, double sigma)
 {
-  const ArmPair arms = armPair(a, c, b);
   const double cosine = arms.cosine;
   // U = B (1 + e1.e2): the forces are -B times the gradient of the cosine.
   const Vec3 onFirst = -rigidity * arms.cosineGradientFirst();
@@ -46,6 +46,13 @@ inline HingeResponse hingeResponse(const Vec3& a, const Vec3& c, const Vec3& b, 
   const double inverseLengths = arms.inverseL1 + arms.inverseL2;
   return { onFirst, onSecond, rigidity * (1.0 + cosine), curvature,
     4.0 * rigidity * inverseLengths * inverseLengths };
+}
+
+/// The same from the positions of the first end a, the centre c and the second
+/// end b (m).
+inline HingeResponse hingeResponse(const Vec3& a, const Vec3& c, const Vec3& b, double rigidity, double sigma)
+{
+  return hingeResponse(armPair(a, c, b), rigidity, sigma);
 }
 
 } // namespace cloth

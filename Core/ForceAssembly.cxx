@@ -123,47 +123,42 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
           normal = gridNormal(s, i, j);
         }
         // The hysteretic moment (2HB/2) s of a hinge, scaled by its width share.
-        auto hysteresis = [&](std::size_t a, std::size_t b, double width, double branch, Vec3* slots,
-                            double& omegaSlot) {
-          const double half = 0.5 * width;
-          const HysteresisForces f =
-            bendingHysteresisForces(armPair(position(a), centre, position(b)), normal, half * branch,
+        // One hinge (ends a and b around p): its elastic part and its loop, both
+        // on the same arms; forces into slots, stiffness into omegaSlot.
+        auto hinge = [&](std::size_t a, std::size_t b, double widthShare, double rigidity, bool loop,
+                       double width, double branch, Vec3* slots, double& omegaSlot, double& curvature) {
+          const ArmPair arms = armPair(position(a), centre, position(b));
+          if (rigidity > 0.0)
+          {
+            const HingeResponse h = hingeResponse(arms, widthShare * rigidity, sigma);
+            slots[0] += h.onFirst;
+            slots[1] += h.onSecond;
+            curvature = h.curvature;
+            acc.bendingEnergy += h.energy;
+            share(omegaSlot, h.stiffnessBound, a, b);
+          }
+          if (loop)
+          {
+            // The hysteretic moment (2HB/2) s, scaled by the width share.
+            const double half = 0.5 * widthShare * width;
+            const HysteresisForces f = bendingHysteresisForces(arms, normal, half * branch,
               2.0 * half * hysteresisSlope, sigma); // dM/dK <= 2 (2HB/2) / Kt
-          slots[0] += f.onFirst;
-          slots[1] += f.onSecond;
-          share(omegaSlot, f.stiffnessBound, a, b);
+            slots[0] += f.onFirst;
+            slots[1] += f.onSecond;
+            share(omegaSlot, f.stiffnessBound, a, b);
+          }
         };
         const double weftShare = (i == 0 || i == ny - 1) ? 0.5 : 1.0;
         const double warpShare = (j == 0 || j == nx - 1) ? 0.5 : 1.0;
-        if (bendWeft > 0.0 && j > 0 && j + 1 < nx)
+        if ((bendWeft > 0.0 || weftHysteresis) && j > 0 && j + 1 < nx)
         {
-          const HingeResponse h =
-            hingeResponse(position(p - 1), centre, position(p + 1), weftShare * bendWeft, sigma);
-          t.weftHinge[0] += h.onFirst; // += : the hysteresis may be there already
-          t.weftHinge[1] += h.onSecond;
-          weftCurvature = h.curvature;
-          acc.bendingEnergy += h.energy;
-          share(t.weftOmegaSquared, h.stiffnessBound, p - 1, p + 1);
+          hinge(p - 1, p + 1, weftShare, bendWeft, weftHysteresis, model.bendingHysteresisWeft,
+            weftHysteresis ? s.weftBranch[p] : 0.0, t.weftHinge, t.weftOmegaSquared, weftCurvature);
         }
-        if (weftHysteresis && j > 0 && j + 1 < nx)
+        if ((bendWarp > 0.0 || warpHysteresis) && i > 0 && i + 1 < ny)
         {
-          hysteresis(p - 1, p + 1, weftShare * model.bendingHysteresisWeft, s.weftBranch[p], t.weftHinge,
-            t.weftOmegaSquared);
-        }
-        if (warpHysteresis && i > 0 && i + 1 < ny)
-        {
-          hysteresis(p - row, p + row, warpShare * model.bendingHysteresisWarp, s.warpBranch[p], t.warpHinge,
-            t.warpOmegaSquared);
-        }
-        if (bendWarp > 0.0 && i > 0 && i + 1 < ny)
-        {
-          const HingeResponse h =
-            hingeResponse(position(p - row), centre, position(p + row), warpShare * bendWarp, sigma);
-          t.warpHinge[0] += h.onFirst;
-          t.warpHinge[1] += h.onSecond;
-          warpCurvature = h.curvature;
-          acc.bendingEnergy += h.energy;
-          share(t.warpOmegaSquared, h.stiffnessBound, p - row, p + row);
+          hinge(p - row, p + row, warpShare, bendWarp, warpHysteresis, model.bendingHysteresisWarp,
+            warpHysteresis ? s.warpBranch[p] : 0.0, t.warpHinge, t.warpOmegaSquared, warpCurvature);
         }
         double angleSum = 0.0;
         int quadrants = 0;
@@ -177,8 +172,8 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
             {
               continue;
             }
-            const QuadrantResponse q =
-              quadrantResponse(position(arms[k].first), centre, position(arms[k].second), shear, sigma);
+            const ArmPair quadrant = armPair(position(arms[k].first), centre, position(arms[k].second));
+            const QuadrantResponse q = quadrantResponse(quadrant, shear, sigma);
             t.quadrant[k][0] = q.onFirst;
             t.quadrant[k][1] = q.onSecond;
             acc.shearEnergy += q.energy;
@@ -188,8 +183,7 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
             if (shearHysteresis)
             {
               const ShearHysteresisForces h = shearHysteresisForces(
-                armPair(position(arms[k].first), centre, position(arms[k].second)),
-                halfShearWidth * s.quadrantBranch[4 * p + k], shearSlope, sigma);
+                quadrant, halfShearWidth * s.quadrantBranch[4 * p + k], shearSlope, sigma);
               t.quadrant[k][0] += h.onFirst;
               t.quadrant[k][1] += h.onSecond;
               share(t.quadrantOmegaSquared[k], h.stiffnessBound, arms[k].first, arms[k].second);

@@ -48,11 +48,10 @@ struct QuadrantResponse
   double stiffnessBound;
 };
 
-/// Elastic quadrant at centre c with arm ends a and b (m); rigidity G in N/m per
-/// radian, rest spacing sigma in m.
-inline QuadrantResponse quadrantResponse(const Vec3& a, const Vec3& c, const Vec3& b, double rigidity, double sigma)
+/// Elastic quadrant with arms from its centre (ArmPair.h); rigidity G in N/m
+/// per radian, rest spacing sigma in m.
+inline QuadrantResponse quadrantResponse(const ArmPair& arms, double rigidity, double sigma)
 {
-  const ArmPair arms = armPair(a, c, b);
   const ShearAngle angle = shearAngle(arms);
   const double cosine = angle.cosine, phi = angle.phi, sine = angle.sine;
   const double scale = 0.25 * rigidity * sigma * sigma;  // U = scale phi^2 / 2
@@ -63,6 +62,13 @@ inline QuadrantResponse quadrantResponse(const Vec3& a, const Vec3& c, const Vec
   const double inverseLengths = arms.inverseL1 + arms.inverseL2;
   return { onFirst, onSecond, 0.5 * scale * phi * phi, phi,
     4.0 * (std::abs(dUdCos) + d2UdCos2) * inverseLengths * inverseLengths };
+}
+
+/// The same from the positions of the first arm end a, the centre c and the
+/// second arm end b (m).
+inline QuadrantResponse quadrantResponse(const Vec3& a, const Vec3& c, const Vec3& b, double rigidity, double sigma)
+{
+  return quadrantResponse(armPair(a, c, b), rigidity, sigma);
 }
 
 } // namespace cloth
