@@ -21,6 +21,13 @@ struct ArmPair
   Vec3 cosineGradientSecond() const { return inverseL2 * (e1 - cosine * e2); }
 };
 
+/// Arms given by their unit vectors and inverse lengths (the assembly computes
+/// each segment's once and shares it between the terms on it).
+inline ArmPair armPair(const Vec3& e1, double inverseL1, const Vec3& e2, double inverseL2)
+{
+  return { e1, e2, inverseL1, inverseL2, dot(e1, e2) };
+}
+
 /// Arms from centre c to a (first) and b (second); neither may coincide with c.
 inline ArmPair armPair(const Vec3& a, const Vec3& c, const Vec3& b)
 {
@@ -28,9 +35,7 @@ inline ArmPair armPair(const Vec3& a, const Vec3& c, const Vec3& b)
   const Vec3 d2 = b - c;
   const double inverseL1 = 1.0 / norm(d1);
   const double inverseL2 = 1.0 / norm(d2);
-  const Vec3 e1 = inverseL1 * d1;
-  const Vec3 e2 = inverseL2 * d2;
-  return { e1, e2, inverseL1, inverseL2, dot(e1, e2) };
+  return armPair(inverseL1 * d1, inverseL1, inverseL2 * d2, inverseL2);
 }
 
 } // namespace cloth

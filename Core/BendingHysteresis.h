@@ -22,7 +22,6 @@
 #pragma once
 
 #include "ArmPair.h"
-#include "ClothState.h"
 #include "HysteresisBranch.h"
 
 #include <cmath>
@@ -55,9 +54,5 @@ inline HysteresisForces bendingHysteresisForces(
   return { (-sigma * mh) * g1, (-sigma * mh) * g2,
     4.0 * (slope + std::abs(mh) * sigma) * inverseLengths * inverseLengths };
 }
-
-/// Unit normal of the sheet at particle (i, j), from the unit vectors to its
-/// neighbours (AirResistance.h's surfaceNormal).
-Vec3 gridNormal(const ClothState& state, int i, int j);
 
 } // namespace cloth

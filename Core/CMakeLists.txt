@@ -1,7 +1,6 @@
 # ClothCore: the simulator, plain C++17 + Eigen + OpenMP. No VTK or ParaView here.
 add_library(ClothCore
   AdaptiveTimeStep.cxx
-  BendingHysteresis.cxx
   CantileverScene.cxx
   CantileverTest.cxx
   ClothGrid.cxx
@@ -17,7 +16,9 @@ add_library(ClothCore
   WaveScene.cxx)
 target_include_directories(ClothCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ClothCore PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
-target_compile_options(ClothCore PRIVATE -Wall -Wextra)
+# -fno-math-errno: nothing reads errno, and without it every sqrt carries a
+# library-call fallback that keeps the force loops from being inlined tightly.
+target_compile_options(ClothCore PRIVATE -Wall -Wextra -fno-math-errno)
 set_target_properties(ClothCore PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS ClothCore LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")

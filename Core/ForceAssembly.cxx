@@ -1,17 +1,22 @@
 // Gather-style force assembly over the particle grid, OpenMP-parallel over rows,
-// in two passes that each write only their own particle's memory:
+// in three passes that each write only their own particle's memory:
+//   0. every particle evaluates its east and north stretch segments (eq. 18, with
+//      the section 4.1 damping): unit vector, length, tension, stiffness;
 //   1. every particle evaluates the bending hinges and shear quadrants centred on
-//      it and stores the forces they exert on its neighbours (CentreTerms);
-//   2. every particle sums gravity, its four stretch segments (eq. 18, with the
-//      section 4.1 damping), air (eq. 21), minus the reactions of its own hinges
-//      and quadrants, and what its neighbours' hinges and quadrants exert on it.
-// Each term is computed once, no two threads write the same memory, and the
-// result does not depend on the number of threads.
+//      it, on those segments' unit vectors, advances their hysteresis branches
+//      when asked, and stores the forces they exert on its neighbours
+//      (CentreTerms);
+//   2. every particle sums gravity, its four segments' tensions, air (eq. 21),
+//      minus the reactions of its own hinges and quadrants, and what its
+//      neighbours' hinges and quadrants exert on it.
+// Each term (and each square root) is computed once, no two threads write the
+// same memory, and the result does not depend on the number of threads.
 #include "ForceAssembly.h"
 
 #include "AirResistance.h"
 #include "BendingForce.h"
 #include "BendingHysteresis.h"
+#include "HysteresisState.h"
 #include "ShearHysteresis.h"
 #include "ShearForce.h"
 #include "StretchDamping.h"
@@ -40,16 +45,51 @@ struct RowAccumulator
   bool finite = true;
 };
 
-} // namespace
+/// One family of hysteresis branches (weft hinges, warp hinges or quadrants):
+/// read from `branch`, and when `advanced` is set, advanced there
+/// (HysteresisBranch.h) with the last deformation in `seen`.
+struct BranchArray
+{
+  const double* branch = nullptr;
+  double* advanced = nullptr; // the same array as branch, writable; null: read only
+  double* seen = nullptr;
 
-ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
-  double predictionStep, ForceField& out)
+  /// The branch of `slot` once its deformation has moved to `now`.
+  double at(std::size_t slot, double now, double transition, bool start) const
+  {
+    if (!advanced)
+    {
+      return branch[slot];
+    }
+    const double b = start ? 0.0 : advanceBranch(branch[slot], now - seen[slot], transition);
+    advanced[slot] = b;
+    seen[slot] = now;
+    return b;
+  }
+};
+
+struct HysteresisAccess
+{
+  BranchArray weft, warp, quadrant;
+  bool start = false;
+};
+
+/// One arm from a centre particle: its unit vector, inverse length and far end.
+struct Arm
+{
+  Vec3 unit;
+  double inverseLength = 0.0;
+  std::size_t end = 0;
+};
+
+ForceSummary assemble(const ClothState& s, const ModelParameters& model, double predictionStep,
+  ForceField& out, const HysteresisAccess& hysteresis)
 {
   const ClothGrid& g = s.grid;
   const int nx = g.nx;
   const int ny = g.ny;
   const double sigma = g.spacing;
-  if (out.fx.size() != s.size())
+  if (out.fx.size() != s.size() || out.segments.size() != s.size())
   {
     out.resize(s.size());
   }
@@ -66,6 +106,9 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
   double* fy = out.fy.data();
   double* fz = out.fz.data();
   double* strainOut = out.strain.data();
+  SegmentTerms* segments = out.segments.data();
+  double* inverseMass = out.inverseMass.data();
+  double* rootInverseMass = out.rootInverseMass.data();
   const Vec3 gravity = model.gravity;
   const double c0 = model.c0;
   const double damping = model.stretchDamping;
@@ -75,22 +118,88 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
   const double bendWeft = model.bendingRigidityWeft;
   const double bendWarp = model.bendingRigidityWarp;
   const double shear = model.shearRigidity;
-  // Hysteresis needs its branch state; a state without it (not yet advanced)
-  // is elastic.
+  // Hysteresis needs its branch state; a state without it (never advanced) is
+  // elastic.
   const bool weftHysteresis = model.bendingHysteresisWeft > 0.0 && s.weftBranch.size() == s.size();
   const bool warpHysteresis = model.bendingHysteresisWarp > 0.0 && s.warpBranch.size() == s.size();
-  const double hysteresisSlope = 1.0 / model.bendingHysteresisTransition; // 1/Kt, m
+  const double kt = model.bendingHysteresisTransition;
+  const double hysteresisSlope = 1.0 / kt; // 1/Kt, m
   const bool shearHysteresis = model.shearHysteresis > 0.0 && s.quadrantBranch.size() == 4 * s.size();
   const double halfShearWidth = 0.5 * model.shearHysteresis;               // N/m
-  const double shearSlope = 2.0 * halfShearWidth / model.shearHysteresisTransition; // N/m/rad
+  const double phit = model.shearHysteresisTransition;
+  const double shearSlope = 2.0 * halfShearWidth / phit; // N/m/rad
   double* shearAngleOut = out.shearAngle.data();
   double* weftCurvatureOut = out.weftCurvature.data();
   double* warpCurvatureOut = out.warpCurvature.data();
-  const auto position = [&](std::size_t q) { return Vec3{ px[q], py[q], pz[q] }; };
+  const std::size_t row = static_cast<std::size_t>(nx);
 
   // Per-row partial sums, added in row order afterwards: the energies come out
   // bit-identical whatever the number of threads.
   std::vector<RowAccumulator> rows(static_cast<std::size_t>(ny));
+
+  // Pass 0: the east and north segment of every particle.
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < ny; ++i)
+  {
+    RowAccumulator& acc = rows[static_cast<std::size_t>(i)];
+    for (int j = 0; j < nx; ++j)
+    {
+      const std::size_t p = g.index(i, j);
+      inverseMass[p] = 1.0 / m[p];
+      rootInverseMass[p] = std::sqrt(inverseMass[p]);
+      SegmentTerms t{};
+      auto segment = [&](int k, std::size_t q) {
+        const Vec3 d{ px[q] - px[p], py[q] - py[p], pz[q] - pz[p] };
+        const double r = norm(d);
+        const double inverseLength = 1.0 / r;
+        const Vec3 u = inverseLength * d;
+        const SegmentResponse now = stretchResponse(r, sigma, c0);
+        const double closingSpeed = dot(Vec3{ vx[q] - vx[p], vy[q] - vy[p], vz[q] - vz[p] }, u);
+        t.unit[k] = u;
+        t.inverseLength[k] = inverseLength;
+        t.tension[k] = now.force + stretchDampingForce(damping, m[p], m[q], closingSpeed);
+        t.strain[k] = (r - sigma) / sigma;
+        acc.stretchEnergy += now.energy;
+        // Stiffness felt within the next step: axial d2U/dr2 at the predicted
+        // lengths either side (it is 0 at sigma and grows away from it on both
+        // wells, so its largest over [r - reach, r + reach] is at an end), and the
+        // geometric (transverse) stiffness |F|/r.
+        const double reach = predictionStep * std::abs(closingSpeed);
+        const double longer = stretchResponse(r + reach, sigma, c0).stiffness;
+        const double shorter = stretchResponse(std::max(r - reach, 0.5 * r), sigma, c0).stiffness;
+        t.stiffness[k] = std::max({ longer, shorter, std::abs(now.force) * inverseLength });
+      };
+      if (j + 1 < nx)
+      {
+        segment(0, p + 1);
+      }
+      if (i + 1 < ny)
+      {
+        segment(1, p + row);
+      }
+      segments[p] = t;
+    }
+  }
+
+  // The four arms of particle p; inverseLength 0 where the grid has none.
+  auto arms = [&](int i, int j, std::size_t p, Arm& east, Arm& west, Arm& north, Arm& south) {
+    if (j + 1 < nx)
+    {
+      east = { segments[p].unit[0], segments[p].inverseLength[0], p + 1 };
+    }
+    if (j > 0)
+    {
+      west = { -1.0 * segments[p - 1].unit[0], segments[p - 1].inverseLength[0], p - 1 };
+    }
+    if (i + 1 < ny)
+    {
+      north = { segments[p].unit[1], segments[p].inverseLength[1], p + row };
+    }
+    if (i > 0)
+    {
+      south = { -1.0 * segments[p - row].unit[1], segments[p - row].inverseLength[1], p - row };
+    }
+  };
 
   // Pass 1: bending hinges and shear quadrants, each evaluated at its centre.
   const bool structural =
@@ -98,95 +207,123 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
   CentreTerms* terms = structural ? out.centreTerms.data() : nullptr;
   if (structural)
   {
+    const bool start = hysteresis.start;
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < ny; ++i)
     {
       RowAccumulator& acc = rows[static_cast<std::size_t>(i)];
-      const std::size_t row = static_cast<std::size_t>(nx);
       for (int j = 0; j < nx; ++j)
       {
         const std::size_t p = g.index(i, j);
         CentreTerms t{};
-        const Vec3 centre = position(p);
+        Arm east, west, north, south;
+        arms(i, j, p, east, west, north, south);
         // The term's share of the stiffness bound, for each of its particles
         // (Gershgorin with the lightest of them: 1/m + 1/sqrt(m m') <= 2/m_min).
         auto share = [&](double& slot, double bound, std::size_t a, std::size_t b) {
-          slot += 2.0 * bound / std::min({ m[a], m[p], m[b] });
+          slot += 2.0 * bound * std::max(std::max(inverseMass[a], inverseMass[p]), inverseMass[b]);
         };
-        // A weft hinge stands for a strip of cloth sigma wide, half of that on the
-        // first and last row (like the particle masses); likewise a warp hinge on
-        // the first and last column.
+        const bool weftHinge = (bendWeft > 0.0 || weftHysteresis) && j > 0 && j + 1 < nx;
+        const bool warpHinge = (bendWarp > 0.0 || warpHysteresis) && i > 0 && i + 1 < ny;
         double weftCurvature = 0.0, warpCurvature = 0.0;
+        // The four quadrants (CentreTerms order): their arms and shear angles, and
+        // from them the sheet normal the bending hysteresis needs, the normalised
+        // mean of the unit shearing normals e1 x e2 / |e1 x e2| (section 3.4, as
+        // AirResistance.h's surfaceNormal; |e1 x e2| = cos(phi) is at hand).
+        const Arm* quadrantArms[4][2] = { { &east, &north }, { &north, &west }, { &west, &south },
+          { &south, &east } };
+        ArmPair pairs[4];
+        ShearAngle angles[4];
+        bool present[4] = { false, false, false, false };
+        const bool shearing = shear > 0.0 || shearHysteresis;
+        const bool needsNormal = (weftHysteresis && weftHinge) || (warpHysteresis && warpHinge);
         Vec3 normal;
-        if ((weftHysteresis && j > 0 && j + 1 < nx) || (warpHysteresis && i > 0 && i + 1 < ny))
+        if (shearing || needsNormal)
         {
-          normal = gridNormal(s, i, j);
+          for (int k = 0; k < 4; ++k)
+          {
+            const Arm& a = *quadrantArms[k][0];
+            const Arm& b = *quadrantArms[k][1];
+            present[k] = a.inverseLength > 0.0 && b.inverseLength > 0.0;
+            if (present[k])
+            {
+              pairs[k] = armPair(a.unit, a.inverseLength, b.unit, b.inverseLength);
+              angles[k] = shearAngle(pairs[k]);
+              normal += angles[k].inverseSine * cross(pairs[k].e1, pairs[k].e2);
+            }
+          }
+          const double length = norm(normal);
+          normal = length > 1e-12 ? (1.0 / length) * normal : Vec3{};
         }
-        // The hysteretic moment (2HB/2) s of a hinge, scaled by its width share.
         // One hinge (ends a and b around p): its elastic part and its loop, both
-        // on the same arms; forces into slots, stiffness into omegaSlot.
-        auto hinge = [&](std::size_t a, std::size_t b, double widthShare, double rigidity, bool loop,
-                       double width, double branch, Vec3* slots, double& omegaSlot, double& curvature) {
-          const ArmPair arms = armPair(position(a), centre, position(b));
+        // on the same arms; forces into slots, stiffness into omegaSlot. A weft
+        // hinge stands for a strip of cloth sigma wide, half of that on the first
+        // and last row (like the particle masses); likewise a warp hinge on the
+        // first and last column.
+        auto hinge = [&](const Arm& a, const Arm& b, double widthShare, double rigidity, bool loop,
+                       double width, const BranchArray& branches, Vec3* slots, double& omegaSlot,
+                       double& curvature) {
+          const ArmPair pair = armPair(a.unit, a.inverseLength, b.unit, b.inverseLength);
           if (rigidity > 0.0)
           {
-            const HingeResponse h = hingeResponse(arms, widthShare * rigidity, sigma);
+            const HingeResponse h = hingeResponse(pair, widthShare * rigidity, sigma);
             slots[0] += h.onFirst;
             slots[1] += h.onSecond;
             curvature = h.curvature;
             acc.bendingEnergy += h.energy;
-            share(omegaSlot, h.stiffnessBound, a, b);
+            share(omegaSlot, h.stiffnessBound, a.end, b.end);
           }
           if (loop)
           {
+            const double branch = branches.at(p, signedCurvature(pair, normal, sigma), kt, start);
             // The hysteretic moment (2HB/2) s, scaled by the width share.
             const double half = 0.5 * widthShare * width;
-            const HysteresisForces f = bendingHysteresisForces(arms, normal, half * branch,
+            const HysteresisForces f = bendingHysteresisForces(pair, normal, half * branch,
               2.0 * half * hysteresisSlope, sigma); // dM/dK <= 2 (2HB/2) / Kt
             slots[0] += f.onFirst;
             slots[1] += f.onSecond;
-            share(omegaSlot, f.stiffnessBound, a, b);
+            share(omegaSlot, f.stiffnessBound, a.end, b.end);
           }
         };
-        const double weftShare = (i == 0 || i == ny - 1) ? 0.5 : 1.0;
-        const double warpShare = (j == 0 || j == nx - 1) ? 0.5 : 1.0;
-        if ((bendWeft > 0.0 || weftHysteresis) && j > 0 && j + 1 < nx)
+        if (weftHinge)
         {
-          hinge(p - 1, p + 1, weftShare, bendWeft, weftHysteresis, model.bendingHysteresisWeft,
-            weftHysteresis ? s.weftBranch[p] : 0.0, t.weftHinge, t.weftOmegaSquared, weftCurvature);
+          hinge(west, east, (i == 0 || i == ny - 1) ? 0.5 : 1.0, bendWeft, weftHysteresis,
+            model.bendingHysteresisWeft, hysteresis.weft, t.weftHinge, t.weftOmegaSquared, weftCurvature);
         }
-        if ((bendWarp > 0.0 || warpHysteresis) && i > 0 && i + 1 < ny)
+        if (warpHinge)
         {
-          hinge(p - row, p + row, warpShare, bendWarp, warpHysteresis, model.bendingHysteresisWarp,
-            warpHysteresis ? s.warpBranch[p] : 0.0, t.warpHinge, t.warpOmegaSquared, warpCurvature);
+          hinge(south, north, (j == 0 || j == nx - 1) ? 0.5 : 1.0, bendWarp, warpHysteresis,
+            model.bendingHysteresisWarp, hysteresis.warp, t.warpHinge, t.warpOmegaSquared, warpCurvature);
         }
         double angleSum = 0.0;
         int quadrants = 0;
-        if (shear > 0.0 || shearHysteresis)
+        if (shearing)
         {
-          // (present, first arm end, second arm end) in the CentreTerms order.
-          const auto arms = quadrantArms(g, i, j);
           for (int k = 0; k < 4; ++k)
           {
-            if (!arms[k].present)
+            if (!present[k])
             {
               continue;
             }
-            const ArmPair quadrant = armPair(position(arms[k].first), centre, position(arms[k].second));
-            const QuadrantResponse q = quadrantResponse(quadrant, shear, sigma);
+            const Arm& a = *quadrantArms[k][0];
+            const Arm& b = *quadrantArms[k][1];
+            const ArmPair& pair = pairs[k];
+            const ShearAngle& angle = angles[k];
+            const QuadrantResponse q = quadrantResponse(pair, angle, shear, sigma);
             t.quadrant[k][0] = q.onFirst;
             t.quadrant[k][1] = q.onSecond;
             acc.shearEnergy += q.energy;
             angleSum += std::abs(q.angle);
             ++quadrants;
-            share(t.quadrantOmegaSquared[k], q.stiffnessBound, arms[k].first, arms[k].second);
+            share(t.quadrantOmegaSquared[k], q.stiffnessBound, a.end, b.end);
             if (shearHysteresis)
             {
-              const ShearHysteresisForces h = shearHysteresisForces(
-                quadrant, halfShearWidth * s.quadrantBranch[4 * p + k], shearSlope, sigma);
+              const double branch = hysteresis.quadrant.at(4 * p + static_cast<std::size_t>(k), angle.phi, phit, start);
+              const ShearHysteresisForces h =
+                shearHysteresisForces(pair, angle, halfShearWidth * branch, shearSlope, sigma);
               t.quadrant[k][0] += h.onFirst;
               t.quadrant[k][1] += h.onSecond;
-              share(t.quadrantOmegaSquared[k], h.stiffnessBound, arms[k].first, arms[k].second);
+              share(t.quadrantOmegaSquared[k], h.stiffnessBound, a.end, b.end);
             }
           }
         }
@@ -204,61 +341,47 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
     std::fill(out.warpCurvature.begin(), out.warpCurvature.end(), 0.0);
   }
 
+  // Pass 2: everything on each particle.
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < ny; ++i)
   {
-    RowAccumulator acc = rows[static_cast<std::size_t>(i)]; // pass 1's energies
+    RowAccumulator acc = rows[static_cast<std::size_t>(i)]; // passes 0 and 1
     for (int j = 0; j < nx; ++j)
     {
       const std::size_t p = g.index(i, j);
       const Vec3 pos{ px[p], py[p], pz[p] };
       const Vec3 vel{ vx[p], vy[p], vz[p] };
       const double mp = m[p];
+      const double inverseMp = inverseMass[p];
       Vec3 force = mp * gravity - (mp * model.viscousDamping) * vel;
       double omegaSquared = 0.0;
       double strain = -1.0;
+      Arm east, west, north, south;
+      arms(i, j, p, east, west, north, south);
 
-      // Returns the unit vector from p to q, which the air term reuses.
-      auto segment = [&](std::size_t q) {
-        const Vec3 d{ px[q] - pos.x, py[q] - pos.y, pz[q] - pos.z };
-        const double r = norm(d);
-        const Vec3 u = (1.0 / r) * d;
-        const SegmentResponse now = stretchResponse(r, sigma, c0);
-        const double closingSpeed = dot(Vec3{ vx[q] - vel.x, vy[q] - vel.y, vz[q] - vel.z }, u);
-        const double mq = m[q];
-        const double tension = now.force + stretchDampingForce(damping, mp, mq, closingSpeed);
-        force += tension * u;
-        acc.stretchEnergy += 0.5 * now.energy; // each segment is visited from both ends
-        strain = std::max(strain, (r - sigma) / sigma);
-
-        // Stiffness felt within the next step: axial d2U/dr2 at the predicted
-        // lengths either side, and the geometric (transverse) stiffness |F|/r.
-        const double reach = predictionStep * std::abs(closingSpeed);
-        const double longer = stretchResponse(r + reach, sigma, c0).stiffness;
-        const double shorter = stretchResponse(std::max(r - reach, 0.5 * r), sigma, c0).stiffness;
-        const double k = std::max({ now.stiffness, longer, shorter, std::abs(now.force) / r });
-        omegaSquared += k * (1.0 / mp + 1.0 / std::sqrt(mp * mq));
-        return u;
+      // Segment k of particle owner, seen from p along arm (unit vector from p).
+      auto segment = [&](const Arm& arm, std::size_t owner, int k) {
+        const SegmentTerms& t = segments[owner];
+        force += t.tension[k] * arm.unit;
+        strain = std::max(strain, t.strain[k]);
+        omegaSquared += t.stiffness[k] * (inverseMp + rootInverseMass[p] * rootInverseMass[arm.end]);
       };
-
-      const std::size_t row = static_cast<std::size_t>(nx);
-      Vec3 east, west, north, south;
       const bool hasEast = j + 1 < nx, hasWest = j > 0, hasNorth = i + 1 < ny, hasSouth = i > 0;
       if (hasEast)
       {
-        east = segment(p + 1);
+        segment(east, p, 0);
       }
       if (hasWest)
       {
-        west = segment(p - 1);
+        segment(west, p - 1, 0);
       }
       if (hasNorth)
       {
-        north = segment(p + row);
+        segment(north, p, 1);
       }
       if (hasSouth)
       {
-        south = segment(p - row);
+        segment(south, p - row, 1);
       }
 
       if (terms)
@@ -302,8 +425,8 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
 
       if (c3 > 0.0)
       {
-        const Vec3 normal = surfaceNormal(hasEast ? &east : nullptr, hasWest ? &west : nullptr,
-          hasNorth ? &north : nullptr, hasSouth ? &south : nullptr);
+        const Vec3 normal = surfaceNormal(hasEast ? &east.unit : nullptr, hasWest ? &west.unit : nullptr,
+          hasNorth ? &north.unit : nullptr, hasSouth ? &south.unit : nullptr);
         const Vec3 relativeWind = wind - vel;
         force += airForce(c3, mp * inverseDensity, normal, relativeWind);
         if (!pinned[p])
@@ -351,6 +474,30 @@ ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
     std::isfinite(summary.stretchEnergy) && std::isfinite(summary.bendingEnergy) &&
     std::isfinite(summary.shearEnergy);
   return summary;
+}
+
+} // namespace
+
+ForceSummary computeForces(const ClothState& s, const ModelParameters& model,
+  double predictionStep, ForceField& out)
+{
+  HysteresisAccess read;
+  read.weft.branch = s.weftBranch.data();
+  read.warp.branch = s.warpBranch.data();
+  read.quadrant.branch = s.quadrantBranch.data();
+  return assemble(s, model, predictionStep, out, read);
+}
+
+ForceSummary advanceHysteresisAndComputeForces(ClothState& s, const ModelParameters& model,
+  double predictionStep, ForceField& out, bool start)
+{
+  prepareHysteresisState(s, model);
+  HysteresisAccess advance;
+  advance.start = start;
+  advance.weft = { s.weftBranch.data(), s.weftBranch.data(), s.weftCurvatureSeen.data() };
+  advance.warp = { s.warpBranch.data(), s.warpBranch.data(), s.warpCurvatureSeen.data() };
+  advance.quadrant = { s.quadrantBranch.data(), s.quadrantBranch.data(), s.quadrantAngleSeen.data() };
+  return assemble(s, model, predictionStep, out, advance);
 }
 
 } // namespace cloth

@@ -39,6 +39,19 @@ struct CentreTerms
   }
 };
 
+/// A particle's east (index 0, to p + 1) and north (1, to p + nx) stretch
+/// segments, computed once per segment in pass 0 of the assembly and shared by
+/// both ends and by the hinges and quadrants built on them. Absent segments (at
+/// the east and north edges) hold zeros.
+struct SegmentTerms
+{
+  Vec3 unit[2];           // unit vector from p to the neighbour
+  double inverseLength[2]; // 1/m
+  double tension[2];       // N, > 0 pulls the ends together (stretch + its damping)
+  double stiffness[2];     // N/m, the largest the segment reaches within the step
+  double strain[2];        // (r - sigma) / sigma
+};
+
 struct ForceField
 {
   std::vector<double> fx, fy, fz; // total force per particle, N
@@ -47,10 +60,16 @@ struct ForceField
   // per particle: curvature K = 2 cos(theta/2) / sigma of its weft and warp
   // hinges, 1/m (0 at the ends of a yarn, and when that rigidity is 0)
   std::vector<double> weftCurvature, warpCurvature;
+  std::vector<SegmentTerms> segments;   // workspace of the assembly
+  std::vector<double> inverseMass;      // workspace: 1 / m per particle, 1/kg
+  std::vector<double> rootInverseMass;  // workspace: 1 / sqrt(m)
   std::vector<CentreTerms> centreTerms; // workspace of the assembly
 
   void resize(std::size_t n)
   {
+    segments.assign(n, SegmentTerms{});
+    inverseMass.assign(n, 0.0);
+    rootInverseMass.assign(n, 0.0);
     centreTerms.assign(n, CentreTerms{});
     fx.assign(n, 0.0);
     fy.assign(n, 0.0);
@@ -92,7 +111,17 @@ struct ForceSummary
 /// stiffness is evaluated at the length reached if the current strain rate held
 /// for that long, because the wells stiffen as (strain)^3 and a bound from the
 /// present length alone lags behind a cloth that is being stretched.
+/// The hysteresis branches are read from the state as they are.
 ForceSummary computeForces(const ClothState& state, const ModelParameters& model,
   double predictionStep, ForceField& out);
+
+/// The same, first moving every hinge's and quadrant's branch by the change of its
+/// signed curvature or shear angle since the last call and recording the new value
+/// (HysteresisBranch.h), in the same pass that evaluates the hinge: what the step
+/// does after the positions have moved. With `start`, the branches are put at 0
+/// (an unloaded fabric) and only the values recorded. Sizes the state's hysteresis
+/// arrays when they are missing (HysteresisState.h).
+ForceSummary advanceHysteresisAndComputeForces(ClothState& state, const ModelParameters& model,
+  double predictionStep, ForceField& out, bool start);
 
 } // namespace cloth

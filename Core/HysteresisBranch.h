@@ -9,17 +9,31 @@
 namespace cloth
 {
 
+/// exp(-x) for x >= 0. Every hinge and quadrant updates its branch every step,
+/// with x = |dK| / Kt typically of order 1e-4: there the Taylor polynomial to
+/// x^6 is exact to double precision (remainder below x^7 / 7! < 2e-18 for
+/// x < 0.01) and costs a fraction of std::exp.
+inline double expOfMinus(double x)
+{
+  if (x < 0.01)
+  {
+    return 1.0 -
+      x * (1.0 - x * 0.5 * (1.0 - x * (1.0 / 3.0) * (1.0 - x * 0.25 * (1.0 - x * 0.2 * (1.0 - x * (1.0 / 6.0))))));
+  }
+  return std::exp(-x);
+}
+
 /// The branch s after the deformation changed by dK, transition width in the
 /// same unit; the exact solution of the rule over the step.
 inline double advanceBranch(double branch, double dK, double transition)
 {
   if (dK > 0.0)
   {
-    return 1.0 - (1.0 - branch) * std::exp(-dK / transition);
+    return 1.0 - (1.0 - branch) * expOfMinus(dK / transition);
   }
   if (dK < 0.0)
   {
-    return -1.0 + (1.0 + branch) * std::exp(dK / transition);
+    return -1.0 + (1.0 + branch) * expOfMinus(-dK / transition);
   }
   return branch;
 }

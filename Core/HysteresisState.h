@@ -1,5 +1,7 @@
 // The per-hinge and per-quadrant state of the hysteresis loops (BendingHysteresis.h,
-// ShearHysteresis.h), advanced once per step after the positions have moved.
+// ShearHysteresis.h). The branches are advanced by the force assembly itself
+// (ForceAssembly.h, advanceHysteresisAndComputeForces), which has each hinge's
+// curvature and each quadrant's angle at hand; this file only sizes the state.
 #pragma once
 
 #include "ClothState.h"
@@ -8,9 +10,9 @@
 namespace cloth
 {
 
-/// Moves every hinge's and quadrant's branch by the change of its signed
-/// curvature or shear angle since the last call and records the new value. With
-/// `start`, only records them and puts every branch at 0 (an unloaded fabric).
-void advanceHysteresis(ClothState& state, const ModelParameters& model, bool start);
+/// Gives the state one branch and one last value per weft and warp hinge (when
+/// the model has bending hysteresis) and per quadrant (shear hysteresis), all 0,
+/// unless it already has them. Returns whether there is any loop to follow.
+bool prepareHysteresisState(ClothState& state, const ModelParameters& model);
 
 } // namespace cloth

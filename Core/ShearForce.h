@@ -30,12 +30,14 @@ struct ShearAngle
   double cosine;
   double phi;
   double sine; // cos(phi) = sqrt(1 - cosine^2) = dcosine/dphi
+  double inverseSine; // 1 / sine, the one division the quadrant terms need
 };
 
 inline ShearAngle shearAngle(const ArmPair& arms)
 {
   const double cosine = std::clamp(arms.cosine, -1.0 + 1e-9, 1.0 - 1e-9);
-  return { cosine, std::asin(cosine), std::sqrt(1.0 - cosine * cosine) };
+  const double sine = std::sqrt(1.0 - cosine * cosine);
+  return { cosine, std::asin(cosine), sine, 1.0 / sine };
 }
 
 struct QuadrantResponse
@@ -48,20 +50,26 @@ struct QuadrantResponse
   double stiffnessBound;
 };
 
-/// Elastic quadrant with arms from its centre (ArmPair.h); rigidity G in N/m
-/// per radian, rest spacing sigma in m.
-inline QuadrantResponse quadrantResponse(const ArmPair& arms, double rigidity, double sigma)
+/// Elastic quadrant with arms from its centre (ArmPair.h) and their shear angle
+/// (shearAngle(arms), passed in because the hysteresis reuses it); rigidity G in
+/// N/m per radian, rest spacing sigma in m.
+inline QuadrantResponse quadrantResponse(const ArmPair& arms, const ShearAngle& angle, double rigidity, double sigma)
 {
-  const ShearAngle angle = shearAngle(arms);
-  const double cosine = angle.cosine, phi = angle.phi, sine = angle.sine;
+  const double cosine = angle.cosine, phi = angle.phi, inverseSine = angle.inverseSine;
   const double scale = 0.25 * rigidity * sigma * sigma;  // U = scale phi^2 / 2
-  const double dUdCos = scale * phi / sine;
-  const double d2UdCos2 = scale * (1.0 + phi * cosine / sine) / (sine * sine);
+  const double dUdCos = scale * phi * inverseSine;
+  const double d2UdCos2 = scale * (1.0 + phi * cosine * inverseSine) * (inverseSine * inverseSine);
   const Vec3 onFirst = -dUdCos * arms.cosineGradientFirst();
   const Vec3 onSecond = -dUdCos * arms.cosineGradientSecond();
   const double inverseLengths = arms.inverseL1 + arms.inverseL2;
   return { onFirst, onSecond, 0.5 * scale * phi * phi, phi,
     4.0 * (std::abs(dUdCos) + d2UdCos2) * inverseLengths * inverseLengths };
+}
+
+/// The same, computing the angle.
+inline QuadrantResponse quadrantResponse(const ArmPair& arms, double rigidity, double sigma)
+{
+  return quadrantResponse(arms, shearAngle(arms), rigidity, sigma);
 }
 
 /// The same from the positions of the first arm end a, the centre c and the

@@ -26,14 +26,15 @@ struct ShearHysteresisForces
 };
 
 /// Forces of the hysteretic shear force per length tauh (N/m) on a quadrant of
-/// a grid of spacing sigma; slope bounds dtau/dphi (N/m per rad).
-inline ShearHysteresisForces shearHysteresisForces(const ArmPair& arms, double tauh, double slope, double sigma)
+/// a grid of spacing sigma, with arms `arms` and their shearAngle(arms); slope
+/// bounds dtau/dphi (N/m per rad).
+inline ShearHysteresisForces shearHysteresisForces(
+  const ArmPair& arms, const ShearAngle& angle, double tauh, double slope, double sigma)
 {
-  const ShearAngle angle = shearAngle(arms);
-  const double scale = 0.25 * sigma * sigma / angle.sine; // (sigma^2/4) dphi/dcos
+  const double scale = 0.25 * sigma * sigma * angle.inverseSine; // (sigma^2/4) dphi/dcos
   const double inverseLengths = arms.inverseL1 + arms.inverseL2;
   return { (-scale * tauh) * arms.cosineGradientFirst(), (-scale * tauh) * arms.cosineGradientSecond(),
-    4.0 * scale * (slope / angle.sine + std::abs(tauh)) * inverseLengths * inverseLengths };
+    4.0 * scale * (slope * angle.inverseSine + std::abs(tauh)) * inverseLengths * inverseLengths };
 }
 
 } // namespace cloth

@@ -2,7 +2,6 @@
 #include "Simulation.h"
 
 #include "AdaptiveTimeStep.h"
-#include "HysteresisState.h"
 #include "ExplicitEuler.h"
 #include "CantileverScene.h"
 #include "HangingScene.h"
@@ -53,14 +52,13 @@ Simulation::Simulation(ClothState initial, const ModelParameters& model, const S
   {
     throw std::invalid_argument("the initial state does not have one entry per particle");
   }
-  advanceHysteresis(State, Model, true);
-  evaluateForces(Control.maxStep);
+  evaluateForces(Control.maxStep, true);
   checkHealthy("in the initial state");
 }
 
-void Simulation::evaluateForces(double predictionStep)
+void Simulation::evaluateForces(double predictionStep, bool start)
 {
-  Summary = computeForces(State, Model, predictionStep, Forces);
+  Summary = advanceHysteresisAndComputeForces(State, Model, predictionStep, Forces, start);
 }
 
 void Simulation::checkHealthy(const char* when) const
@@ -101,12 +99,11 @@ double Simulation::step(double target)
   const double h = landingTimeStep(stable, remaining, Control);
 
   explicitEulerStep(State, Forces, h);
-  advanceHysteresis(State, Model, false);
   State.time = (h >= remaining) ? target : State.time + h;
   State.lastTimeStep = h;
   ++State.stepCount;
 
-  evaluateForces(std::min(Control.maxStep, Control.maxGrowth * h));
+  evaluateForces(std::min(Control.maxStep, Control.maxGrowth * h), false);
   checkHealthy("during the step");
   return h;
 }

@@ -59,7 +59,9 @@ public:
   static constexpr double DivergedStrain = 1.0;
 
 private:
-  void evaluateForces(double predictionStep);
+  /// Forces at the current positions, the hysteresis branches advanced to them
+  /// (started at 0 with `start`).
+  void evaluateForces(double predictionStep, bool start);
   void checkHealthy(const char* when) const;
 
   ModelParameters Model;

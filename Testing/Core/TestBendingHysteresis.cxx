@@ -35,6 +35,22 @@ TEST(BendingHysteresis, BranchFollowsTheDirectionOfChange)
   EXPECT_LT(advanceBranch(s, -1.0, kt), s);
   EXPECT_NEAR(advanceBranch(s, -1e6, kt), -1.0, 1e-12);
   EXPECT_EQ(advanceBranch(s, 0.0, kt), s);
+  // The same in the many tiny steps a simulation takes (the polynomial path of
+  // expOfMinus): 10^5 steps of 1e-4 Kt.
+  double fine = 0.0;
+  for (int k = 0; k < 100000; ++k)
+  {
+    fine = advanceBranch(fine, 1e-4 * kt, kt);
+  }
+  EXPECT_NEAR(fine, 1.0 - std::exp(-10.0), 1e-12);
+}
+
+TEST(BendingHysteresis, ShortExponentialIsExact)
+{
+  for (double x = 0.0; x < 0.05; x += 1.7e-5)
+  {
+    EXPECT_NEAR(expOfMinus(x), std::exp(-x), 4e-16) << x;
+  }
 }
 
 namespace

@@ -3,7 +3,6 @@
 // per length read from the assembled forces by virtual work - gives back each
 // shipped material's G and 2HG, and the loop dissipates.
 #include "ForceAssembly.h"
-#include "HysteresisState.h"
 #include "KesUnits.h"
 #include "Material.h"
 #include "TestUtilities.h"
@@ -79,10 +78,11 @@ TEST(ShearHysteresis, OpeningAndClosingQuadrantsLoadOppositely)
   ModelParameters model = fixtures::internalOnly(100.0);
   model.shearHysteresis = 1.0;
   ClothState s = fixtures::perturbedSheet(4, 4, Sigma, 0.0, 1);
+  ForceField f;
   shear(s, 0.0);
-  advanceHysteresis(s, model, true);
+  advanceHysteresisAndComputeForces(s, model, 0.0, f, true);
   shear(s, 2.0 * kes::degree);
-  advanceHysteresis(s, model, false);
+  advanceHysteresisAndComputeForces(s, model, 0.0, f, false);
   const std::size_t p = s.grid.index(1, 1);
   EXPECT_GT(s.quadrantBranch[4 * p + 0], 0.99);
   EXPECT_LT(s.quadrantBranch[4 * p + 1], -0.99);

@@ -5,7 +5,6 @@
 #include "ClothState.h"
 #include "ForceAssembly.h"
 #include "HangingScene.h"
-#include "HysteresisState.h"
 #include "SimulationParameters.h"
 
 #include <cmath>
@@ -88,14 +87,13 @@ std::vector<LoopPoint> virtualWorkLoop(
   ClothState s, const ModelParameters& model, Place place, const std::vector<double>& path, double area, double h)
 {
   place(s, 0.0);
-  advanceHysteresis(s, model, true);
-  std::vector<LoopPoint> loop;
   ForceField f;
+  advanceHysteresisAndComputeForces(s, model, 0.0, f, true);
+  std::vector<LoopPoint> loop;
   for (double x : path)
   {
     place(s, x);
-    advanceHysteresis(s, model, false);
-    computeForces(s, model, 0.0, f);
+    advanceHysteresisAndComputeForces(s, model, 0.0, f, false);
     ClothState ahead = s, behind = s;
     place(ahead, x + h);
     place(behind, x - h);
