@@ -8,6 +8,7 @@
 #include "CantileverTest.h"
 #include "KesLoopFit.h"
 #include "KesUnits.h"
+#include "MaterialPresets.h"
 #include "TextParsing.h"
 
 #include "vtkCallbackCommand.h"
@@ -47,10 +48,14 @@ on a strip clamped at one end and reports its bending length.
   --scene NAME              hanging (default) | wave | cantilever
   --resolution NX NY        particles along x (weft) and z (warp), default 65 65
   --spacing M               rest distance between particles, m (default 0.015625)
+  --preset NAME             shipped material: cotton | wool | wool-polyester |
+                            custom (default: the fabric options below); its W,
+                            B, 2HB, G, 2HG and C0 replace them as --material does
   --material FILE.kes       KES material file (Data/materials/): its W, B, 2HB,
                             G, 2HG and C0 replace --areal-density,
                             --bending-rigidity, --bending-hysteresis,
                             --shear-rigidity, --shear-hysteresis and --c0
+                            (and take precedence over --preset)
   --areal-density KG_M2     fabric weight, kg/m^2 (default 0.2)
   --c0 J                    stretch/compression energy scale C0, J (default 1000)
   --stretch-damping RATE    stretch damping rate, 1/s (default 0.9)
@@ -179,6 +184,24 @@ Options parse(int argc, char* argv[], vtkClothSimulation* source)
       const int nx = parseInteger(a, value(a));
       const int ny = parseInteger(a, value(a));
       source->SetResolution(nx, ny);
+    }
+    else if (a == "--preset")
+    {
+      const std::string& name = value(a);
+      bool known = false;
+      for (int preset = vtkClothSimulation::MATERIAL_CUSTOM; preset <= vtkClothSimulation::MATERIAL_WOOL_POLYESTER;
+           ++preset)
+      {
+        if (name == cloth::materialPresetName(static_cast<cloth::MaterialPreset>(preset)))
+        {
+          source->SetMaterial(preset);
+          known = true;
+        }
+      }
+      if (!known)
+      {
+        throw UsageError("unknown preset '" + name + "' (available: cotton, wool, wool-polyester, custom)");
+      }
     }
     else if (a == "--material")
     {

@@ -1,4 +1,16 @@
 # ClothCore: the simulator, plain C++17 + Eigen + OpenMP. No VTK or ParaView here.
+
+# The shipped material files, embedded for the Material presets
+# (MaterialPresets.h); editing one re-runs the configure step.
+foreach(preset IN ITEMS cotton wool wool-polyester)
+  set(file "${PROJECT_SOURCE_DIR}/Data/materials/${preset}.kes")
+  string(TOUPPER "${preset}" variable)
+  string(REPLACE "-" "_" variable "${variable}")
+  file(READ "${file}" "CLOTH_PRESET_${variable}")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${file}")
+endforeach()
+configure_file(MaterialPresetText.cxx.in "${CMAKE_CURRENT_BINARY_DIR}/MaterialPresetText.cxx" @ONLY)
+
 add_library(ClothCore
   AdaptiveTimeStep.cxx
   CantileverScene.cxx
@@ -11,6 +23,8 @@ add_library(ClothCore
   HysteresisState.cxx
   KesLoopFit.cxx
   Material.cxx
+  MaterialPresets.cxx
+  "${CMAKE_CURRENT_BINARY_DIR}/MaterialPresetText.cxx"
   Simulation.cxx
   SimulationParameters.cxx
   WaveScene.cxx)

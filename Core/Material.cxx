@@ -33,6 +33,11 @@ Material readMaterialFile(const std::string& path)
   {
     throw std::invalid_argument(path + ": cannot open the material file");
   }
+  return parseMaterial(in, path);
+}
+
+Material parseMaterial(std::istream& in, const std::string& path)
+{
   Material m;
   const std::map<std::string, double> bending = { { "gf*cm^2/cm", kes::bendingRigidity(1.0) }, { "N*m", 1.0 } };
   const std::map<std::string, double> moment = { { "gf*cm/cm", kes::bendingMoment(1.0) }, { "N", 1.0 } };

@@ -18,6 +18,7 @@
 
 #include "SimulationParameters.h"
 
+#include <istream>
 #include <string>
 
 namespace cloth
@@ -42,6 +43,10 @@ struct Material
 /// Reads a material file; throws std::invalid_argument naming the file and line
 /// (or the missing key) for anything malformed, unknown, negative or absent.
 Material readMaterialFile(const std::string& path);
+
+/// The same from a stream; `origin` names it in the messages (a path, or a
+/// preset's name).
+Material parseMaterial(std::istream& in, const std::string& origin);
 
 /// Sets the model's areal density, bending rigidities and hysteresis widths,
 /// shear rigidity (mean of the warp and weft G), shear hysteresis 2HG and, when

@@ -53,6 +53,26 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="Material" command="SetMaterial"
+        number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Custom" />
+          <Entry value="1" text="Cotton" />
+          <Entry value="2" text="Wool" />
+          <Entry value="3" text="Wool/Polyester" />
+        </EnumerationDomain>
+        <Documentation>
+          A shipped KES material (Data/materials/cotton.kes, wool.kes, wool-polyester.kes,
+          compiled into the plugin): its areal weight W, bending rigidities B and
+          hysteresis 2HB (warp, weft), shear rigidity G (mean of warp and weft), shear
+          hysteresis 2HG and C0 (if given) are used instead of Areal Density, Bending
+          Rigidity, Bending Hysteresis, Shear Rigidity, Shear Hysteresis and C0 below.
+          Custom uses those properties. A Material File, when set, takes precedence. The
+          fields below keep showing their own values: the preset's numbers are in its
+          .kes file.
+        </Documentation>
+      </IntVectorProperty>
+
       <StringVectorProperty name="MaterialFile" label="Material File" command="SetMaterialFile"
         number_of_elements="1" default_values="">
         <FileListDomain name="files" />
@@ -275,6 +295,7 @@
         <Property name="Pinning" />
       </PropertyGroup>
       <PropertyGroup label="Fabric">
+        <Property name="Material" />
         <Property name="MaterialFile" />
         <Property name="ArealDensity" />
         <Property name="C0" />

@@ -175,6 +175,7 @@ vtkClothSimulation::vtkClothSimulation()
   , ShearRigidity(0.0)
   , ShearHysteresis(0.0)
   , ViscousDamping(0.0)
+  , Material(MATERIAL_CUSTOM)
   , MaterialFile(nullptr)
   , C3(0.0)
   , Wind{ 0.0, 0.0, 0.0 }
@@ -348,6 +349,7 @@ void vtkClothSimulation::PrintSelf(ostream& os, vtkIndent indent)
      << this->BendingHysteresis[1] << " N\n";
   os << indent << "ShearRigidity: " << this->ShearRigidity << " N/m/rad\n";
   os << indent << "ShearHysteresis: " << this->ShearHysteresis << " N/m\n";
+  os << indent << "Material: " << this->Material << "\n";
   os << indent << "MaterialFile: " << (this->MaterialFile ? this->MaterialFile : "(none)") << "\n";
   os << indent << "ViscousDamping: " << this->ViscousDamping << " 1/s\n";
   os << indent << "C3: " << this->C3 << " kg/m^3\n";

@@ -51,6 +51,15 @@ public:
     PIN_TOP_EDGE = 2
   };
 
+  /// Material choices (values of the Material property; MaterialPresets.h).
+  enum MaterialType
+  {
+    MATERIAL_CUSTOM = 0, // the individual fabric properties
+    MATERIAL_COTTON = 1,
+    MATERIAL_WOOL = 2,
+    MATERIAL_WOOL_POLYESTER = 3
+  };
+
   /// Integrator choices (values of the Integrator property).
   enum IntegratorType
   {
@@ -131,6 +140,16 @@ public:
   /// (ShearHysteresis adds the loop). Default 0.
   vtkSetMacro(ShearRigidity, double);
   vtkGetMacro(ShearRigidity, double);
+  ///@}
+
+  ///@{
+  /// A shipped KES material (Data/materials/cotton.kes, wool.kes,
+  /// wool-polyester.kes, compiled in): MATERIAL_COTTON, MATERIAL_WOOL or
+  /// MATERIAL_WOOL_POLYESTER replaces the same properties as MaterialFile does;
+  /// MATERIAL_CUSTOM (default) uses the individual properties. A MaterialFile,
+  /// when set, takes precedence.
+  vtkSetMacro(Material, int);
+  vtkGetMacro(Material, int);
   ///@}
 
   ///@{
@@ -237,6 +256,7 @@ protected:
   double ShearRigidity;
   double ShearHysteresis;
   double ViscousDamping;
+  int Material;
   char* MaterialFile;
   double C3;
   double Wind[3];

@@ -2,6 +2,7 @@
 #include "vtkClothSimulationParameters.h"
 
 #include "Material.h"
+#include "MaterialPresets.h"
 #include "vtkClothSimulation.h"
 
 #include <stdexcept>
@@ -50,6 +51,11 @@ ModelParameters modelParameters(vtkClothSimulation* source)
     {
       throw std::invalid_argument(std::string("MaterialFile: ") + e.what());
     }
+  }
+  else if (source->GetMaterial() != vtkClothSimulation::MATERIAL_CUSTOM)
+  {
+    // Throws, naming the property, for a value outside the menu.
+    applyMaterial(materialPreset(static_cast<MaterialPreset>(source->GetMaterial())), model);
   }
   return model;
 }

@@ -12,7 +12,10 @@ class vtkClothSimulation;
 namespace cloth
 {
 VTKCLOTHSIMULATION_EXPORT SceneParameters sceneParameters(vtkClothSimulation* source);
-/// Throws std::invalid_argument when the MaterialFile cannot be read.
+/// The fabric comes from the MaterialFile when one is set, else from the
+/// Material preset unless it is Custom, else from the individual properties.
+/// Throws std::invalid_argument when the MaterialFile cannot be read or the
+/// Material is not one of the menu's values.
 VTKCLOTHSIMULATION_EXPORT ModelParameters modelParameters(vtkClothSimulation* source);
 VTKCLOTHSIMULATION_EXPORT StepControl stepControl(vtkClothSimulation* source);
 } // namespace cloth

@@ -3,6 +3,7 @@
 // of malformed file is refused with its name and line.
 #include "KesUnits.h"
 #include "Material.h"
+#include "MaterialPresets.h"
 
 #include <gtest/gtest.h>
 
@@ -71,6 +72,43 @@ TEST(Material, ShippedFabricsLoadAndOrderAsThePaperDescribesThem)
   EXPECT_LT(blend.shearRigidityWarp, cotton.shearRigidityWarp);
   EXPECT_LT(wool.bendingHysteresisWarp, cotton.bendingHysteresisWarp);
   EXPECT_LT(wool.shearHysteresis, cotton.shearHysteresis);
+}
+
+TEST(Material, PresetsAreTheShippedFilesCompiledIn)
+{
+  // The build embeds the files' text: a preset and its file give the same numbers.
+  const std::pair<MaterialPreset, const char*> presets[] = { { MaterialPreset::Cotton, "cotton" },
+    { MaterialPreset::Wool, "wool" }, { MaterialPreset::WoolPolyester, "wool-polyester" } };
+  for (const auto& [preset, file] : presets)
+  {
+    const Material compiled = materialPreset(preset);
+    const Material read = readMaterialFile(dataDir + "/materials/" + file + ".kes");
+    EXPECT_EQ(materialPresetName(preset), file);
+    EXPECT_EQ(compiled.name, read.name) << file;
+    EXPECT_EQ(compiled.arealDensity, read.arealDensity) << file;
+    EXPECT_EQ(compiled.bendingRigidityWarp, read.bendingRigidityWarp) << file;
+    EXPECT_EQ(compiled.bendingRigidityWeft, read.bendingRigidityWeft) << file;
+    EXPECT_EQ(compiled.bendingHysteresisWarp, read.bendingHysteresisWarp) << file;
+    EXPECT_EQ(compiled.bendingHysteresisWeft, read.bendingHysteresisWeft) << file;
+    EXPECT_EQ(compiled.shearRigidityWarp, read.shearRigidityWarp) << file;
+    EXPECT_EQ(compiled.shearRigidityWeft, read.shearRigidityWeft) << file;
+    EXPECT_EQ(compiled.shearHysteresis, read.shearHysteresis) << file;
+    EXPECT_EQ(compiled.shearHysteresis5, read.shearHysteresis5) << file;
+    EXPECT_EQ(compiled.c0, read.c0) << file;
+  }
+  // Custom is not a material, nor is a value outside the menu.
+  for (const int value : { 0, 4, -1 })
+  {
+    try
+    {
+      materialPreset(static_cast<MaterialPreset>(value));
+      ADD_FAILURE() << "accepted preset " << value;
+    }
+    catch (const std::invalid_argument& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("Material"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Material, UnitsConvertAndApplyToTheModel)

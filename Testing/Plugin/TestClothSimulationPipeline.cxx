@@ -257,6 +257,32 @@ void testMaterialFile()
   CHECK(std::abs(fromFile->GetOutput()->GetBounds()[4] - typed->GetOutput()->GetBounds()[4]) < 1e-12,
     "same shape from file and properties");
 
+  // A preset is its shipped file, compiled in; wool drapes differently from cotton.
+  auto preset = smallSource();
+  preset->SetMaterial(vtkClothSimulation::MATERIAL_COTTON);
+  preset->UpdateTimeStep(0.2);
+  CHECK(field(preset, "StepCount") == field(fromFile, "StepCount"), "the Cotton preset is cotton.kes");
+  CHECK(preset->GetOutput()->GetBounds()[4] == fromFile->GetOutput()->GetBounds()[4],
+    "the Cotton preset gives cotton.kes's shape");
+  auto wool = smallSource();
+  wool->SetMaterial(vtkClothSimulation::MATERIAL_WOOL);
+  wool->UpdateTimeStep(0.2);
+  CHECK(std::abs(field(wool, "BendingEnergy") - field(preset, "BendingEnergy")) >
+      0.05 * field(preset, "BendingEnergy"),
+    "Wool and Cotton differ");
+  // A file takes precedence over the preset.
+  auto both = smallSource();
+  both->SetMaterial(vtkClothSimulation::MATERIAL_WOOL);
+  both->SetMaterialFile(cotton.c_str());
+  both->UpdateTimeStep(0.2);
+  CHECK(field(both, "StepCount") == field(fromFile, "StepCount"), "MaterialFile overrides Material");
+  auto unknown = smallSource();
+  ErrorLog unknownLog(unknown);
+  unknown->SetMaterial(9);
+  unknown->UpdateTimeStep(0.1);
+  CHECK(unknownLog.contains("Material: preset 9 is not a shipped material"), "an unknown Material is named");
+  CHECK(unknown->GetOutput()->GetNumberOfPoints() == 0, "an unknown Material gives an empty output");
+
   auto missing = smallSource();
   ErrorLog log(missing);
   missing->SetMaterialFile("/nonexistent/fabric.kes");

@@ -36,6 +36,12 @@ set_tests_properties(Apps.ClothsimRejectsBadOption PROPERTIES PASS_REGULAR_EXPRE
 add_test(NAME Apps.ClothsimRejectsBadValue COMMAND clothsim --c0 -5 --no-output --quiet)
 set_tests_properties(Apps.ClothsimRejectsBadValue PROPERTIES PASS_REGULAR_EXPRESSION
   "C0 must be a finite number > 0 \\(got -5\\).*the simulation failed")
+add_test(NAME Apps.ClothsimRejectsUnknownPreset COMMAND clothsim --preset felt --no-output --quiet)
+set_tests_properties(Apps.ClothsimRejectsUnknownPreset PROPERTIES PASS_REGULAR_EXPRESSION
+  "unknown preset 'felt' \\(available: cotton, wool, wool-polyester, custom\\)")
+add_test(NAME Apps.ClothsimPreset
+  COMMAND clothsim --preset wool-polyester --resolution 17 17 --spacing 0.0625 --duration 0.05 --no-output --threads 1 --quiet)
+set_tests_properties(Apps.ClothsimPreset PROPERTIES PASS_REGULAR_EXPRESSION "\"simulated_s\": 0.05, ")
 
 # The shipped example script keeps working (documentation, not physics).
 add_test(NAME Python.ExampleC0Study
