@@ -5,7 +5,7 @@
 // i.e. about 0.1 gf cm^2/cm and 1 gf/cm/degree). Each run starts from the
 // default scene after a settling span (the first steps of a cloth at rest are
 // cheap max-dt steps), then times a fixed simulated span.
-#include "Material.h"
+#include "MaterialPresets.h"
 #include "Simulation.h"
 
 #include <benchmark/benchmark.h>
@@ -61,35 +61,29 @@ void HangingClothExplicitElastic(benchmark::State& state)
   runHangingCloth(state, model);
 }
 
-// The full model of issue 3 with the shipped cotton (Data/materials/cotton.kes):
-// bending and shear with their hysteresis loops.
+// The full model of issue 3 with the shipped cotton (the Cotton preset,
+// Data/materials/cotton.kes): bending and shear with their hysteresis loops.
 void HangingClothExplicitCotton(benchmark::State& state)
 {
   ModelParameters model;
-  applyMaterial(readMaterialFile(CLOTH_MATERIALS_DIR "/cotton.kes"), model);
+  applyMaterial(materialPreset(MaterialPreset::Cotton), model);
   runHangingCloth(state, model);
+}
+
+// Every variant on the same grids and thread counts.
+void hangingClothCases(benchmark::internal::Benchmark* b)
+{
+  b->ArgNames({ "n", "threads" })
+    ->ArgsProduct({ { 65, 129, 257 }, { 1, 2 } })
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 }
 
 } // namespace
 
-BENCHMARK(HangingClothExplicit)
-  ->ArgNames({ "n", "threads" })
-  ->ArgsProduct({ { 65, 129, 257 }, { 1, 2 } })
-  ->Unit(benchmark::kMillisecond)
-  ->UseRealTime()
-  ->MinTime(2.0);
-BENCHMARK(HangingClothExplicitElastic)
-  ->ArgNames({ "n", "threads" })
-  ->ArgsProduct({ { 65, 129, 257 }, { 1, 2 } })
-  ->Unit(benchmark::kMillisecond)
-  ->UseRealTime()
-  ->MinTime(2.0);
-
-BENCHMARK(HangingClothExplicitCotton)
-  ->ArgNames({ "n", "threads" })
-  ->ArgsProduct({ { 65, 129, 257 }, { 1, 2 } })
-  ->Unit(benchmark::kMillisecond)
-  ->UseRealTime()
-  ->MinTime(2.0);
+BENCHMARK(HangingClothExplicit)->Apply(hangingClothCases);
+BENCHMARK(HangingClothExplicitElastic)->Apply(hangingClothCases);
+BENCHMARK(HangingClothExplicitCotton)->Apply(hangingClothCases);
 
 BENCHMARK_MAIN();

@@ -2,4 +2,3 @@
 find_package(benchmark REQUIRED)
 add_executable(BenchHangingCloth BenchHangingCloth.cxx)
 target_link_libraries(BenchHangingCloth PRIVATE ClothCore benchmark::benchmark OpenMP::OpenMP_CXX)
-target_compile_definitions(BenchHangingCloth PRIVATE CLOTH_MATERIALS_DIR="${PROJECT_SOURCE_DIR}/Data/materials")

@@ -4,7 +4,7 @@
 namespace cloth
 {
 
-bool prepareHysteresisState(ClothState& s, const ModelParameters& model)
+void prepareHysteresisState(ClothState& s, const ModelParameters& model)
 {
   const bool bending = model.bendingHysteresisWeft > 0.0 || model.bendingHysteresisWarp > 0.0;
   const bool shear = model.shearHysteresis > 0.0;
@@ -21,7 +21,6 @@ bool prepareHysteresisState(ClothState& s, const ModelParameters& model)
     s.weftCurvatureSeen.assign(n, 0.0);
     s.warpCurvatureSeen.assign(n, 0.0);
   }
-  return bending || shear;
 }
 
 } // namespace cloth

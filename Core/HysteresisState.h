@@ -12,7 +12,7 @@ namespace cloth
 
 /// Gives the state one branch and one last value per weft and warp hinge (when
 /// the model has bending hysteresis) and per quadrant (shear hysteresis), all 0,
-/// unless it already has them. Returns whether there is any loop to follow.
-bool prepareHysteresisState(ClothState& state, const ModelParameters& model);
+/// unless it already has them.
+void prepareHysteresisState(ClothState& state, const ModelParameters& model);
 
 } // namespace cloth

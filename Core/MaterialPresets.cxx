@@ -15,18 +15,28 @@ extern const char* const woolPolyester;
 
 namespace
 {
-const char* presetText(MaterialPreset preset)
+/// The menu's entries: name and embedded file text (none for Custom).
+struct PresetEntry
 {
-  switch (preset)
+  MaterialPreset preset;
+  const char* name;
+  const char* text;
+};
+
+const PresetEntry* findPreset(MaterialPreset preset)
+{
+  static const PresetEntry entries[] = {
+    { MaterialPreset::Custom, "custom", nullptr },
+    { MaterialPreset::Cotton, "cotton", presettext::cotton },
+    { MaterialPreset::Wool, "wool", presettext::wool },
+    { MaterialPreset::WoolPolyester, "wool-polyester", presettext::woolPolyester },
+  };
+  for (const PresetEntry& e : entries)
   {
-    case MaterialPreset::Cotton:
-      return presettext::cotton;
-    case MaterialPreset::Wool:
-      return presettext::wool;
-    case MaterialPreset::WoolPolyester:
-      return presettext::woolPolyester;
-    case MaterialPreset::Custom:
-      break;
+    if (e.preset == preset)
+    {
+      return &e;
+    }
   }
   return nullptr;
 }
@@ -34,30 +44,20 @@ const char* presetText(MaterialPreset preset)
 
 std::string materialPresetName(MaterialPreset preset)
 {
-  switch (preset)
-  {
-    case MaterialPreset::Custom:
-      return "custom";
-    case MaterialPreset::Cotton:
-      return "cotton";
-    case MaterialPreset::Wool:
-      return "wool";
-    case MaterialPreset::WoolPolyester:
-      return "wool-polyester";
-  }
-  return "preset " + std::to_string(static_cast<int>(preset));
+  const PresetEntry* entry = findPreset(preset);
+  return entry ? entry->name : "preset " + std::to_string(static_cast<int>(preset));
 }
 
 Material materialPreset(MaterialPreset preset)
 {
-  const char* text = presetText(preset);
-  if (!text)
+  const PresetEntry* entry = findPreset(preset);
+  if (!entry || !entry->text)
   {
     throw std::invalid_argument("Material: " + materialPresetName(preset) +
       " is not a shipped material (choose 1 Cotton, 2 Wool or 3 Wool/Polyester)");
   }
-  std::istringstream in(text);
-  return parseMaterial(in, "Material preset " + materialPresetName(preset));
+  std::istringstream in(entry->text);
+  return parseMaterial(in, std::string("Material preset ") + entry->name);
 }
 
 } // namespace cloth
