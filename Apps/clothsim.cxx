@@ -51,20 +51,23 @@ on a strip clamped at one end and reports its bending length.
   --preset NAME             shipped material: cotton | wool | wool-polyester |
                             custom (default: the fabric options below); its W,
                             B, 2HB, G, 2HG and C0 replace them as --material does
-  --material FILE.kes       KES material file (Data/materials/): its W, B, 2HB,
-                            G, 2HG and C0 replace --areal-density,
-                            --bending-rigidity, --bending-hysteresis,
-                            --shear-rigidity, --shear-hysteresis and --c0
-                            (and take precedence over --preset)
+  --material FILE           FILE.kes, a KES material file (Data/materials/): its
+                            W, B, 2HB, G, 2HG and C0 replace --areal-density,
+                            --k-bending, --d-bending, --k-shear, --d-shear and
+                            --c0 (and take precedence over --preset); or
+                            FILE.csv, a measured KES loop (Core/KesLoopFit.h):
+                            its fitted B and 2HB (or G and 2HG) replace the
+                            bending (or shear) loop of the preset or options
   --areal-density KG_M2     fabric weight, kg/m^2 (default 0.2)
   --c0 J                    stretch/compression energy scale C0, J (default 1000)
   --stretch-damping RATE    stretch damping rate, 1/s (default 0.9)
-  --bending-rigidity WEFT WARP
-                            bending rigidity B of the yarns, N m (default 0 0)
-  --bending-hysteresis WEFT WARP
-                            bending hysteresis width 2HB, N (default 0 0)
-  --shear-rigidity G        shear rigidity G of the weave, N/m per rad (default 0)
-  --shear-hysteresis W      shear hysteresis width 2HG, N/m (default 0)
+  The paper's loop lines f = kx - d (section 4.2), in KES units:
+  --k-bending WEFT WARP     k of bending = KES B, gf*cm^2/cm (default 0 0)
+  --d-bending WEFT WARP     d of bending, gf*cm/cm, <= 0; |d| = 2HB/2 (default 0 0)
+  --k-shear K               k of shear = KES G, gf/cm/deg (default 0)
+  --d-shear D               d of shear, gf/cm, <= 0; |d| = 2HG/2 (default 0)
+  --M SCALE, --F SCALE      bending moment and shear force scales (section 3.6),
+                            applied to the fabric in use (default 1)
   --c3 KG_M3                air resistance coefficient C3, kg/m^3 (default 0)
   --wind X Y Z              air velocity, m/s (default 0 0 0)
   --gravity X Y Z           m/s^2 (default 0 0 -9.81)
@@ -83,7 +86,7 @@ on a strip clamped at one end and reports its bending length.
                             2HB (or G and 2HG) with the fit error; no simulation
   --help                    this text
 
-cantilever scene (uses --bending-rigidity, --areal-density, --c0, the step
+cantilever scene (uses the weft bending k, --areal-density, --c0, the step
 options and --threads; writes no files):
   --overhang M              free length of the strip, m (default 2 (B/W)^(1/3),
                             where the tip droops to about 41.5 degrees)
@@ -223,25 +226,33 @@ Options parse(int argc, char* argv[], vtkClothSimulation* source)
     {
       source->SetStretchDamping(parseNumber(a, value(a)));
     }
-    else if (a == "--bending-rigidity")
+    else if (a == "--k-bending")
     {
       const double weft = parseNumber(a, value(a));
       const double warp = parseNumber(a, value(a));
-      source->SetBendingRigidity(weft, warp);
+      source->SetBendingK(weft, warp);
     }
-    else if (a == "--bending-hysteresis")
+    else if (a == "--d-bending")
     {
       const double weft = parseNumber(a, value(a));
       const double warp = parseNumber(a, value(a));
-      source->SetBendingHysteresis(weft, warp);
+      source->SetBendingD(weft, warp);
     }
-    else if (a == "--shear-rigidity")
+    else if (a == "--k-shear")
     {
-      source->SetShearRigidity(parseNumber(a, value(a)));
+      source->SetShearK(parseNumber(a, value(a)));
     }
-    else if (a == "--shear-hysteresis")
+    else if (a == "--d-shear")
     {
-      source->SetShearHysteresis(parseNumber(a, value(a)));
+      source->SetShearD(parseNumber(a, value(a)));
+    }
+    else if (a == "--M")
+    {
+      source->SetM(parseNumber(a, value(a)));
+    }
+    else if (a == "--F")
+    {
+      source->SetF(parseNumber(a, value(a)));
     }
     else if (a == "--c3")
     {

@@ -24,6 +24,7 @@ add_library(ClothCore
   KesLoopFit.cxx
   Material.cxx
   MaterialPresets.cxx
+  Parameterization.cxx
   "${CMAKE_CURRENT_BINARY_DIR}/MaterialPresetText.cxx"
   Simulation.cxx
   SimulationParameters.cxx

@@ -39,7 +39,7 @@ CantileverResult runCantileverTest(
   if (!(model.bendingRigidityWeft > 0.0))
   {
     throw std::invalid_argument(
-      "the cantilever test measures bending: BendingRigidity (weft) must be > 0");
+      "the cantilever test measures bending: kBending (weft) must be > 0 (the B of the weft yarns)");
   }
   requirePositive("overhang", test.overhang);
   requirePositive("tolerance", test.tolerance);

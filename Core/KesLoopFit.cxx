@@ -183,4 +183,18 @@ KesLoopFit fitKesLoop(const std::string& path)
   return fit;
 }
 
+void applyLoopFit(const KesLoopFit& fit, ModelParameters& model)
+{
+  if (fit.bending)
+  {
+    model.bendingRigidityWeft = model.bendingRigidityWarp = fit.rigidity;
+    model.bendingHysteresisWeft = model.bendingHysteresisWarp = fit.width;
+  }
+  else
+  {
+    model.shearRigidity = fit.rigidity;
+    model.shearHysteresis = fit.width;
+  }
+}
+
 } // namespace cloth

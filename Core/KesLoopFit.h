@@ -14,6 +14,8 @@
 // a new sweep after an unloading row).
 #pragma once
 
+#include "SimulationParameters.h"
+
 #include <string>
 
 namespace cloth
@@ -32,5 +34,9 @@ struct KesLoopFit
 /// Reads and fits a loop file; throws std::invalid_argument naming the file and
 /// line for a malformed, empty or non-monotone file or an unknown unit.
 KesLoopFit fitKesLoop(const std::string& path);
+
+/// Uses a fitted loop as the fabric's: a bending fit sets B and 2HB of both the
+/// weft and the warp yarns (one loop is one measurement), a shear fit G and 2HG.
+void applyLoopFit(const KesLoopFit& fit, ModelParameters& model);
 
 } // namespace cloth

@@ -6,11 +6,14 @@
         long_help="Simulates a cloth with the particle model of 'Practical clothes modeling and simulation': particles at yarn crossings, stretch and compression wells (eq. 6, 7, 18) with stretch damping (section 4.1), bending (eq. 11-14, 19) and shearing (eq. 15, 17, 20) with their KES hysteresis loops (sections 3.3, 4.2), gravity, air resistance (eq. 21), explicit Euler with an adaptive (CFL) time step.">
         A time-aware source: it advertises time steps 0, OutputInterval, ..., Duration.
         Playing forward advances the cached simulation incrementally; stepping back in
-        time or changing any property restarts it from t = 0. SI units throughout
-        (m, kg, s, N, J). Output: a quad mesh with point arrays Velocity (m/s), Force (N),
-        Strain, Curvature (weft, warp; 1/m), ShearAngle and Pinned, and field data SimulationTime, StepCount, TimeStep,
-        KineticEnergy, PotentialEnergy, StretchEnergy, BendingEnergy, ShearEnergy, GravityEnergy
-        and MaxStrain.
+        time or changing any property restarts it from t = 0. SI units (m, kg, s, N, J),
+        except the fabric's k and d, which are in the KES units a fabric is measured in
+        (each property states its unit). Output: a quad mesh with point arrays Velocity
+        (m/s), Force (N), Strain, Curvature (weft, warp; 1/m), ShearAngle and Pinned, and
+        field data SimulationTime, StepCount, TimeStep, KineticEnergy, PotentialEnergy,
+        StretchEnergy, BendingEnergy, ShearEnergy, GravityEnergy, MaxStrain and the fabric in
+        use (kBending, dBending, kShear, dShear in KES units after M and F, ArealDensityUsed
+        in kg/m^2).
       </Documentation>
 
       <IntVectorProperty name="Scene" command="SetScene"
@@ -63,13 +66,13 @@
         </EnumerationDomain>
         <Documentation>
           A shipped KES material (Data/materials/cotton.kes, wool.kes, wool-polyester.kes,
-          compiled into the plugin): its areal weight W, bending rigidities B and
-          hysteresis 2HB (warp, weft), shear rigidity G (mean of warp and weft), shear
-          hysteresis 2HG and C0 (if given) are used instead of Areal Density, Bending
-          Rigidity, Bending Hysteresis, Shear Rigidity, Shear Hysteresis and C0 below.
-          Custom uses those properties. A Material File, when set, takes precedence. The
-          fields below keep showing their own values: the preset's numbers are in its
-          .kes file.
+          compiled into the plugin): its areal weight W, bending k = B and d = -2HB/2 (weft,
+          warp), shear k = G (mean of warp and weft) and d = -2HG/2, and C0 (if given) are
+          used instead of Areal Density, k Bending, d Bending, k Shear, d Shear and C0 below;
+          M and F still scale them. Custom uses those properties. A .kes Material File, when
+          set, takes precedence. The fields below keep showing their own values: the values
+          in use are in the output's field data (kBending, dBending, kShear, dShear,
+          ArealDensityUsed).
         </Documentation>
       </IntVectorProperty>
 
@@ -77,15 +80,19 @@
         number_of_elements="1" default_values="">
         <FileListDomain name="files" />
         <Hints>
-          <FileChooser extensions="kes" file_description="KES material files" />
+          <FileChooser extensions="kes csv" file_description="KES material files or measured KES loops" />
         </Hints>
         <Documentation>
-          Optional KES material file (the project ships Data/materials/cotton.kes, wool.kes
-          and wool-polyester.kes). When set, the file's areal weight W, bending rigidities
-          B (warp, weft), shear rigidity G (mean of warp and weft) bending hysteresis 2HB, shear
-          hysteresis 2HG and C0 (if given) are used instead of Areal Density, Bending
-          Rigidity, Bending Hysteresis, Shear Rigidity, Shear Hysteresis and C0 below. A
-          malformed file is reported with its name and line.
+          Optional. A KES material file (.kes; the project ships Data/materials/cotton.kes,
+          wool.kes and wool-polyester.kes): its W, B and 2HB (warp, weft), G (mean of warp
+          and weft), 2HG and C0 (if given) replace Areal Density, k Bending, d Bending,
+          k Shear, d Shear and C0. Or a measured KES loop (.csv: curvature/moment or
+          angle/force pairs with a loading/unloading column, e.g.
+          Data/materials/cotton-bending-loop.csv): the paper's two lines are fitted to it and
+          the fitted B and 2HB (a bending loop, both directions) or G and 2HG (a shear loop)
+          replace those of the Material or the properties; the fit's errors are in the field
+          data (LoopFitRmsError, LoopFitMaxError, in the loop's SI unit). A malformed file is
+          reported with its name and line.
         </Documentation>
       </StringVectorProperty>
 
@@ -118,51 +125,70 @@
         </Documentation>
       </DoubleVectorProperty>
 
-      <DoubleVectorProperty name="BendingRigidity" label="Bending Rigidity" command="SetBendingRigidity"
+      <DoubleVectorProperty name="kBending" label="k Bending" command="SetBendingK"
         number_of_elements="2" default_values="0 0">
-        <DoubleRangeDomain name="range" min="0 0" max="0.01 0.01" />
+        <DoubleRangeDomain name="range" min="0 0" max="100 100" />
         <Documentation>
-          Bending rigidity B per unit width of the weft and the warp yarns (the KES B), in
-          N m (0 or more; 1 gf cm^2/cm = 9.80665e-5 N m). Each hinge of three particles
-          along a yarn stores the energy sigma^2 B K^2 / 2 with the curvature
-          K = 2 cos(theta/2) / sigma of the paper's Figure 3: the elastic part B K of the
-          moment (Bending Hysteresis adds the loop).
+          k of the bending loop (the paper's f(x) = kx - d, section 4.2) for the weft and
+          the warp yarns: the KES bending rigidity B, in gf cm^2/cm (0 or more; 1 gf cm^2/cm
+          = 9.80665e-5 N m; cotton about 0.2). Each hinge of three particles along a yarn
+          carries the moment per width k K with the curvature K = 2 cos(theta/2) / sigma of
+          the paper's Figure 3, and stores sigma^2 k K^2 / 2. Used when Material is Custom
+          and no .kes Material File is set.
         </Documentation>
       </DoubleVectorProperty>
 
-      <DoubleVectorProperty name="BendingHysteresis" label="Bending Hysteresis" command="SetBendingHysteresis"
+      <DoubleVectorProperty name="dBending" label="d Bending" command="SetBendingD"
         number_of_elements="2" default_values="0 0">
-        <DoubleRangeDomain name="range" min="0 0" max="1 1" />
+        <DoubleRangeDomain name="range" min="-10 -10" max="0 0" />
         <Documentation>
-          Width 2HB of the KES bending hysteresis loop of the weft and the warp yarns, in
-          N m per m of width, i.e. N (0 or more; 1 gf cm/cm = 9.80665e-3 N). The moment is
-          B K + (2HB/2) s, s moving to +1 while a hinge bends further and to -1 while it
-          unbends (the two lines f(x) = kx -/+ d of the paper's section 4.2, k = B,
-          d = 2HB/2): the loop dissipates energy and a released bend rests off flat.
-          Acts on bending out of the cloth's plane.
+          d of the bending loop for the weft and the warp yarns, in gf cm/cm (0 or less, the
+          paper's sign: Figure 14 uses d = -0.01 and -0.04). A hinge's moment follows the line
+          kK - d while it bends further and kK + d while it unbends, moving from one to the
+          other over 0.1 /cm: the loop dissipates energy, |d| is half the KES width 2HB, and
+          a released bend rests off flat at |K| = |d| / k (the deformed equilibrium of
+          Figure 14). Acts on bending out of the cloth's plane.
         </Documentation>
       </DoubleVectorProperty>
 
-      <DoubleVectorProperty name="ShearRigidity" label="Shear Rigidity" command="SetShearRigidity"
-        number_of_elements="1" default_values="0">
-        <DoubleRangeDomain name="range" min="0" max="1000" />
-        <Documentation>
-          Shear rigidity G of the weave (the KES G), in N/m per radian of shear angle (0
-          or more; 1 gf/cm/degree = 56.19 N/m per radian). Each of the four quadrant
-          angles around a particle stores G sigma^2 phi^2 / 8, phi its departure from
-          90 degrees: the elastic part G phi of the shear force (Shear Hysteresis adds the
-          loop).
-        </Documentation>
-      </DoubleVectorProperty>
-
-      <DoubleVectorProperty name="ShearHysteresis" label="Shear Hysteresis" command="SetShearHysteresis"
+      <DoubleVectorProperty name="kShear" label="k Shear" command="SetShearK"
         number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0" max="100" />
         <Documentation>
-          Width 2HG of the KES shear hysteresis loop (at 0.5 degrees), in N/m (0 or more;
-          1 gf/cm = 0.980665 N/m). Each quadrant's shear force per length is
-          G phi + (2HG/2) s, its branch s moving to +1 while the angle grows and to -1
-          while it shrinks; opening and closing quadrants load separately.
+          k of the shear loop: the KES shear rigidity G of the weave, in gf/cm/degree (0 or
+          more; 1 gf/cm/degree = 56.19 N/m per radian; cotton about 1.5). Each of the four
+          quadrant angles around a particle carries the force per length k phi, phi its
+          departure from 90 degrees, opening and closing quadrants separately.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="dShear" label="d Shear" command="SetShearD"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="-100" max="0" />
+        <Documentation>
+          d of the shear loop, in gf/cm (0 or less; |d| is half the KES width 2HG at
+          0.5 degrees). A quadrant's force per length follows k phi - d while its angle grows
+          and k phi + d while it shrinks, moving between them over 0.1 degree.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="M" command="SetM"
+        number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="10" />
+        <Documentation>
+          M: scale of the bending moment (section 3.6, eq. 16), dimensionless (0 or more).
+          Multiplies k and d of bending of whatever fabric is in use (these properties, the
+          Material preset or the Material File): 1 is the fabric as measured, 0 removes
+          bending.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="F" command="SetF"
+        number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="10" />
+        <Documentation>
+          F: scale of the shear force (section 3.6, eq. 17), dimensionless (0 or more).
+          Multiplies k and d of shear of the fabric in use: 1 is the fabric as measured.
         </Documentation>
       </DoubleVectorProperty>
 
@@ -300,10 +326,12 @@
         <Property name="ArealDensity" />
         <Property name="C0" />
         <Property name="StretchDamping" />
-        <Property name="BendingRigidity" />
-        <Property name="BendingHysteresis" />
-        <Property name="ShearRigidity" />
-        <Property name="ShearHysteresis" />
+        <Property name="kBending" />
+        <Property name="dBending" />
+        <Property name="kShear" />
+        <Property name="dShear" />
+        <Property name="M" />
+        <Property name="F" />
         <Property name="ViscousDamping" />
       </PropertyGroup>
       <PropertyGroup label="Environment">

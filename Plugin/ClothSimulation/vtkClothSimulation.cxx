@@ -5,6 +5,8 @@
 #include "vtkClothSimulation.h"
 
 #include "CantileverScene.h"
+#include "KesLoopFit.h"
+#include "Parameterization.h"
 #include "Simulation.h"
 #include "WaveScene.h"
 #include "vtkClothSimulationParameters.h"
@@ -27,12 +29,14 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
 struct vtkClothSimulation::vtkInternals
 {
   std::unique_ptr<cloth::Simulation> Simulation;
+  std::optional<cloth::KesLoopFit> LoopFit; // a .csv MaterialFile's fit
   vtkTimeStamp BuildTime; // when Simulation was built from the properties
 };
 
@@ -47,6 +51,19 @@ void addScalar(vtkFieldData* fd, const char* name, double value)
   a->SetName(name);
   a->SetNumberOfTuples(1);
   a->SetValue(0, value);
+  fd->AddArray(a);
+}
+
+/// A weft/warp pair as one two-component field array.
+void addPair(vtkFieldData* fd, const char* name, const double value[2])
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfComponents(2);
+  a->SetComponentName(0, "Weft");
+  a->SetComponentName(1, "Warp");
+  a->SetNumberOfTuples(1);
+  a->SetTypedTuple(0, value);
   fd->AddArray(a);
 }
 
@@ -146,6 +163,14 @@ void fillOutput(const cloth::Simulation& sim, int scene, vtkPolyData* output)
   addScalar(fd, "ShearEnergy", summary.shearEnergy);
   addScalar(fd, "GravityEnergy", summary.gravityEnergy);
   addScalar(fd, "MaxStrain", summary.strainMax);
+  // The fabric in use, in the panel's terms: a preset or a file does not change
+  // the fields of the panel, so this is where its values are shown.
+  const cloth::Parameterization fabric = cloth::parameterizationOf(sim.model());
+  addPair(fd, "kBending", fabric.bendingK);
+  addPair(fd, "dBending", fabric.bendingD);
+  addScalar(fd, "kShear", fabric.shearK);
+  addScalar(fd, "dShear", fabric.shearD);
+  addScalar(fd, "ArealDensityUsed", sim.model().arealDensity);
   if (scene == vtkClothSimulation::SCENE_WAVE)
   {
     addScalar(fd, "FlatnessDeviation", cloth::flatnessDeviation(s));
@@ -170,10 +195,12 @@ vtkClothSimulation::vtkClothSimulation()
   , C0(1000.0)
   , StretchDamping(0.9)
   , Gravity{ 0.0, 0.0, -9.81 }
-  , BendingRigidity{ 0.0, 0.0 }
-  , BendingHysteresis{ 0.0, 0.0 }
-  , ShearRigidity(0.0)
-  , ShearHysteresis(0.0)
+  , BendingK{ 0.0, 0.0 }
+  , BendingD{ 0.0, 0.0 }
+  , ShearK(0.0)
+  , ShearD(0.0)
+  , M(1.0)
+  , F(1.0)
   , ViscousDamping(0.0)
   , Material(MATERIAL_CUSTOM)
   , MaterialFile(nullptr)
@@ -297,10 +324,16 @@ int vtkClothSimulation::RequestData(
       // Built aside and swapped in only when valid: a bad value (or material
       // file) leaves the cached simulation as it was.
       const cloth::SceneParameters scene = cloth::sceneParameters(this);
-      const cloth::ModelParameters model = cloth::modelParameters(this);
+      cloth::KesLoopFit fit; // points stays 0 unless a loop was fitted
+      const cloth::ModelParameters model = cloth::modelParameters(this, &fit);
       const cloth::StepControl control = cloth::stepControl(this);
       auto rebuilt = std::make_unique<cloth::Simulation>(scene, model, control);
       internals.Simulation = std::move(rebuilt);
+      internals.LoopFit.reset();
+      if (fit.points > 0)
+      {
+        internals.LoopFit = fit;
+      }
       internals.BuildTime.Modified();
     }
     catch (const std::exception& e)
@@ -328,6 +361,11 @@ int vtkClothSimulation::RequestData(
   this->StepsComputed += sim.state().stepCount - stepsBefore;
 
   fillOutput(sim, this->Scene, output);
+  if (internals.LoopFit)
+  {
+    addScalar(output->GetFieldData(), "LoopFitRmsError", internals.LoopFit->rmsError);
+    addScalar(output->GetFieldData(), "LoopFitMaxError", internals.LoopFit->maxError);
+  }
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), sim.state().time);
   return 1;
 }
@@ -343,12 +381,12 @@ void vtkClothSimulation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StretchDamping: " << this->StretchDamping << " 1/s\n";
   os << indent << "Gravity: " << this->Gravity[0] << " " << this->Gravity[1] << " "
      << this->Gravity[2] << " m/s^2\n";
-  os << indent << "BendingRigidity: " << this->BendingRigidity[0] << " "
-     << this->BendingRigidity[1] << " N m\n";
-  os << indent << "BendingHysteresis: " << this->BendingHysteresis[0] << " "
-     << this->BendingHysteresis[1] << " N\n";
-  os << indent << "ShearRigidity: " << this->ShearRigidity << " N/m/rad\n";
-  os << indent << "ShearHysteresis: " << this->ShearHysteresis << " N/m\n";
+  os << indent << "BendingK: " << this->BendingK[0] << " " << this->BendingK[1] << " gf cm^2/cm\n";
+  os << indent << "BendingD: " << this->BendingD[0] << " " << this->BendingD[1] << " gf cm/cm\n";
+  os << indent << "ShearK: " << this->ShearK << " gf/cm/deg\n";
+  os << indent << "ShearD: " << this->ShearD << " gf/cm\n";
+  os << indent << "M: " << this->M << "\n";
+  os << indent << "F: " << this->F << "\n";
   os << indent << "Material: " << this->Material << "\n";
   os << indent << "MaterialFile: " << (this->MaterialFile ? this->MaterialFile : "(none)") << "\n";
   os << indent << "ViscousDamping: " << this->ViscousDamping << " 1/s\n";

@@ -118,46 +118,54 @@ public:
   ///@}
 
   ///@{
-  /// Bending rigidity B per unit width of the weft and warp yarns (KES B), N m
-  /// (>= 0; 1 gf cm^2/cm = 9.80665e-5 N m): the elastic part B K of the moment
-  /// (BendingHysteresis adds the loop). Default 0 0.
-  vtkSetVector2Macro(BendingRigidity, double);
-  vtkGetVector2Macro(BendingRigidity, double);
+  /// The paper's parameterization of the fabric (sections 3.6, 4.2;
+  /// Core/Parameterization.h), in KES units. The bending moment per width of a
+  /// hinge follows the lines f = kK - d (loading) and f = kK + d (unloading):
+  /// BendingK is k, the KES bending rigidity B of the weft and warp yarns,
+  /// gf cm^2/cm (>= 0); BendingD is d, gf cm/cm (<= 0, the paper's sign; |d| is
+  /// half the KES 2HB). ShearK is k of the shear force per length, the KES G,
+  /// gf/cm/degree (>= 0); ShearD its d, gf/cm (<= 0; |d| = 2HG/2). Defaults 0:
+  /// the yarns bend and the weave shears freely. Used when Material is Custom
+  /// and no MaterialFile is set.
+  vtkSetVector2Macro(BendingK, double);
+  vtkGetVector2Macro(BendingK, double);
+  vtkSetVector2Macro(BendingD, double);
+  vtkGetVector2Macro(BendingD, double);
+  vtkSetMacro(ShearK, double);
+  vtkGetMacro(ShearK, double);
+  vtkSetMacro(ShearD, double);
+  vtkGetMacro(ShearD, double);
   ///@}
 
   ///@{
-  /// Bending hysteresis width 2HB (KES) of the weft and warp yarns, N m per m of
-  /// width = N (>= 0; 1 gf cm/cm = 9.80665e-3 N): the moment is B K + (2HB/2) s,
-  /// s the loading (+1) or unloading (-1) branch (Core/BendingHysteresis.h).
-  /// Default 0 0 (elastic).
-  vtkSetVector2Macro(BendingHysteresis, double);
-  vtkGetVector2Macro(BendingHysteresis, double);
-  ///@}
-
-  ///@{
-  /// Shear rigidity G of the weave (KES G), N/m per radian (>= 0; 1 gf/cm/degree
-  /// = 56.19 N/m per radian): the elastic part G phi of the shear force
-  /// (ShearHysteresis adds the loop). Default 0.
-  vtkSetMacro(ShearRigidity, double);
-  vtkGetMacro(ShearRigidity, double);
+  /// The scales of section 3.6: M multiplies the bending moment and F the shear
+  /// force of the fabric in use (k and d, the Material preset or the
+  /// MaterialFile); dimensionless, >= 0. Default 1 (the fabric as measured).
+  vtkSetMacro(M, double);
+  vtkGetMacro(M, double);
+  vtkSetMacro(F, double);
+  vtkGetMacro(F, double);
   ///@}
 
   ///@{
   /// A shipped KES material (Data/materials/cotton.kes, wool.kes,
   /// wool-polyester.kes, compiled in): MATERIAL_COTTON, MATERIAL_WOOL or
-  /// MATERIAL_WOOL_POLYESTER replaces the same properties as MaterialFile does;
-  /// MATERIAL_CUSTOM (default) uses the individual properties. A MaterialFile,
-  /// when set, takes precedence.
+  /// MATERIAL_WOOL_POLYESTER replaces ArealDensity, BendingK, BendingD, ShearK,
+  /// ShearD and C0 as a .kes MaterialFile does; MATERIAL_CUSTOM (default) uses
+  /// those properties. A MaterialFile, when set, takes precedence.
   vtkSetMacro(Material, int);
   vtkGetMacro(Material, int);
   ///@}
 
   ///@{
-  /// A KES material file (Data/materials/*.kes, format in Core/Material.h). When
-  /// set, its areal weight, bending rigidities and hysteresis widths, shear
-  /// rigidity (mean of warp and weft), shear hysteresis 2HG and C0 (if given)
-  /// replace ArealDensity, BendingRigidity, BendingHysteresis, ShearRigidity,
-  /// ShearHysteresis and C0. Empty or null: use those properties. Default null.
+  /// A KES material file (Data/materials/*.kes, format in Core/Material.h): its
+  /// areal weight, bending rigidities and hysteresis widths, shear rigidity
+  /// (mean of warp and weft), shear hysteresis 2HG and C0 (if given) replace
+  /// ArealDensity, BendingK, BendingD, ShearK, ShearD and C0. Or a measured KES
+  /// loop, *.csv (format in Core/KesLoopFit.h): the fitted B and 2HB replace the
+  /// bending k and d of both directions (a bending loop), or G and 2HG the shear
+  /// k and d (a shear loop), over the Material or the properties; the fit's
+  /// errors are in the field data. Empty or null: no file. Default null.
   vtkSetStringMacro(MaterialFile);
   vtkGetStringMacro(MaterialFile);
   ///@}
@@ -167,14 +175,6 @@ public:
   /// model; settles a strip or a drape to its static shape. Default 0.
   vtkSetMacro(ViscousDamping, double);
   vtkGetMacro(ViscousDamping, double);
-  ///@}
-
-  ///@{
-  /// Shear hysteresis width 2HG (KES, at 0.5 degrees), N/m (>= 0; 1 gf/cm =
-  /// 0.980665 N/m): each quadrant's shear force per length is G phi + (2HG/2) s
-  /// (Core/ShearHysteresis.h). Default 0 (elastic).
-  vtkSetMacro(ShearHysteresis, double);
-  vtkGetMacro(ShearHysteresis, double);
   ///@}
 
   ///@{
@@ -251,10 +251,12 @@ protected:
   double C0;
   double StretchDamping;
   double Gravity[3];
-  double BendingRigidity[2];
-  double BendingHysteresis[2];
-  double ShearRigidity;
-  double ShearHysteresis;
+  double BendingK[2];
+  double BendingD[2];
+  double ShearK;
+  double ShearD;
+  double M;
+  double F;
   double ViscousDamping;
   int Material;
   char* MaterialFile;

@@ -1,10 +1,14 @@
 // Property -> Core parameter conversion for vtkClothSimulation.
 #include "vtkClothSimulationParameters.h"
 
+#include "KesLoopFit.h"
 #include "Material.h"
 #include "MaterialPresets.h"
+#include "Parameterization.h"
 #include "vtkClothSimulation.h"
 
+#include <algorithm>
+#include <cctype>
 #include <stdexcept>
 #include <string>
 
@@ -22,7 +26,23 @@ SceneParameters sceneParameters(vtkClothSimulation* source)
   return scene;
 }
 
-ModelParameters modelParameters(vtkClothSimulation* source)
+namespace
+{
+/// A MaterialFile ending in .csv (any case) is a measured KES loop.
+bool isLoopFile(const std::string& path)
+{
+  if (path.size() < 4)
+  {
+    return false;
+  }
+  std::string extension = path.substr(path.size() - 4);
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension == ".csv";
+}
+} // namespace
+
+ModelParameters modelParameters(vtkClothSimulation* source, KesLoopFit* loopFit)
 {
   ModelParameters model;
   model.arealDensity = source->GetArealDensity();
@@ -30,33 +50,51 @@ ModelParameters modelParameters(vtkClothSimulation* source)
   model.stretchDamping = source->GetStretchDamping();
   const double* g = source->GetGravity();
   model.gravity = Vec3{ g[0], g[1], g[2] };
-  model.bendingRigidityWeft = source->GetBendingRigidity()[0];
-  model.bendingRigidityWarp = source->GetBendingRigidity()[1];
-  model.bendingHysteresisWeft = source->GetBendingHysteresis()[0];
-  model.bendingHysteresisWarp = source->GetBendingHysteresis()[1];
-  model.shearRigidity = source->GetShearRigidity();
-  model.shearHysteresis = source->GetShearHysteresis();
   model.viscousDamping = source->GetViscousDamping();
   model.c3 = source->GetC3();
   const double* w = source->GetWind();
   model.wind = Vec3{ w[0], w[1], w[2] };
-  const char* file = source->GetMaterialFile();
-  if (file && *file)
-  {
-    try
-    {
-      applyMaterial(readMaterialFile(file), model);
-    }
-    catch (const std::invalid_argument& e)
-    {
-      throw std::invalid_argument(std::string("MaterialFile: ") + e.what());
-    }
-  }
-  else if (source->GetMaterial() != vtkClothSimulation::MATERIAL_CUSTOM)
+
+  const std::string file = source->GetMaterialFile() ? source->GetMaterialFile() : "";
+  const bool loop = isLoopFile(file);
+  if (source->GetMaterial() != vtkClothSimulation::MATERIAL_CUSTOM && (file.empty() || loop))
   {
     // Throws, naming the property, for a value outside the menu.
     applyMaterial(materialPreset(static_cast<MaterialPreset>(source->GetMaterial())), model);
   }
+  else if (file.empty() || loop)
+  {
+    Parameterization fabric;
+    std::copy_n(source->GetBendingK(), 2, fabric.bendingK);
+    std::copy_n(source->GetBendingD(), 2, fabric.bendingD);
+    fabric.shearK = source->GetShearK();
+    fabric.shearD = source->GetShearD();
+    validate(fabric);
+    applyParameterization(fabric, model);
+  }
+  try
+  {
+    if (loop)
+    {
+      const KesLoopFit fit = fitKesLoop(file);
+      applyLoopFit(fit, model);
+      if (loopFit)
+      {
+        *loopFit = fit;
+      }
+    }
+    else if (!file.empty())
+    {
+      applyMaterial(readMaterialFile(file), model);
+    }
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw std::invalid_argument(std::string("MaterialFile: ") + e.what());
+  }
+  const FabricScales scales{ source->GetM(), source->GetF() };
+  validate(scales);
+  applyScales(scales, model);
   return model;
 }
 

@@ -12,6 +12,7 @@ add_executable(ClothCoreTests
   TestHangingCloth.cxx
   TestKesLoopFit.cxx
   TestMaterial.cxx
+  TestParameterization.cxx
   TestParameters.cxx
   TestShearForce.cxx
   TestShearHysteresis.cxx

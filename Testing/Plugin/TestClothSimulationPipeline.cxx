@@ -127,8 +127,8 @@ void testTimeSteps()
 void testOutput()
 {
   auto source = smallSource();
-  source->SetBendingRigidity(1e-4, 2e-4);
-  source->SetShearRigidity(2.0);
+  source->SetBendingK(1.0, 2.0); // gf cm^2/cm
+  source->SetShearK(0.04);        // gf/cm/deg
   source->UpdateTimeStep(0.3);
   vtkPolyData* out = source->GetOutput();
   CHECK(out->GetNumberOfPoints() == 17 * 17, "one point per particle");
@@ -172,10 +172,13 @@ void testBadInput()
     { "C0", [](vtkClothSimulation* s, double v) { s->SetC0(v); }, false },
     { "StretchDamping", [](vtkClothSimulation* s, double v) { s->SetStretchDamping(v); }, true },
     { "Gravity", [](vtkClothSimulation* s, double v) { s->SetGravity(0, std::isnan(v) ? v : INFINITY, 0); }, true },
-    { "BendingRigidity", [](vtkClothSimulation* s, double v) { s->SetBendingRigidity(0, v); }, true },
-    { "BendingHysteresis", [](vtkClothSimulation* s, double v) { s->SetBendingHysteresis(v, 0); }, true },
-    { "ShearRigidity", [](vtkClothSimulation* s, double v) { s->SetShearRigidity(v); }, true },
-    { "ShearHysteresis", [](vtkClothSimulation* s, double v) { s->SetShearHysteresis(v); }, true },
+    { "kBending (warp)", [](vtkClothSimulation* s, double v) { s->SetBendingK(0, v); }, true },
+    // d <= 0 is the paper's sign: -v makes the -1 of the loop below a d of +1.
+    { "dBending (weft)", [](vtkClothSimulation* s, double v) { s->SetBendingD(-v, 0); }, true },
+    { "kShear", [](vtkClothSimulation* s, double v) { s->SetShearK(v); }, true },
+    { "dShear", [](vtkClothSimulation* s, double v) { s->SetShearD(-v); }, true },
+    { "M", [](vtkClothSimulation* s, double v) { s->SetM(v); }, true },
+    { "F", [](vtkClothSimulation* s, double v) { s->SetF(v); }, true },
     { "ViscousDamping", [](vtkClothSimulation* s, double v) { s->SetViscousDamping(v); }, true },
     { "Scene", [](vtkClothSimulation* s, double v) { s->SetScene(std::isnan(v) ? 7 : static_cast<int>(v) - 1); }, true },
     { "C3", [](vtkClothSimulation* s, double v) { s->SetC3(v); }, true },
@@ -226,7 +229,7 @@ void testWaveScene()
   source->SetResolution(17, 3);
   source->SetSpacing(0.005);
   source->SetGravity(0, 0, 0);
-  source->SetBendingRigidity(2e-5, 2e-5);
+  source->SetBendingK(0.2, 0.2);
   source->SetViscousDamping(100.0);
   source->SetDuration(0.5);
   source->SetOutputInterval(0.25);
@@ -248,10 +251,10 @@ void testMaterialFile()
   fromFile->UpdateTimeStep(0.2);
   auto typed = smallSource();
   typed->SetArealDensity(0.12);                        // W = 12 mg/cm^2
-  typed->SetBendingRigidity(0.2 * 9.80665e-5, 0.2 * 9.80665e-5); // B = 0.2 gf cm^2/cm
-  typed->SetBendingHysteresis(0.2 * 9.80665e-3, 0.2 * 9.80665e-3); // 2HB = 0.2 gf cm/cm
-  typed->SetShearRigidity(1.5 * 0.980665 * 180.0 / 3.14159265358979323846); // G = 1.5 gf/cm/deg
-  typed->SetShearHysteresis(2.0 * 0.980665);                                  // 2HG = 2 gf/cm
+  typed->SetBendingK(0.2, 0.2);   // B = 0.2 gf cm^2/cm
+  typed->SetBendingD(-0.1, -0.1); // 2HB = 0.2 gf cm/cm
+  typed->SetShearK(1.5);          // G = 1.5 gf/cm/deg
+  typed->SetShearD(-1.0);         // 2HG = 2 gf/cm
   typed->UpdateTimeStep(0.2);
   CHECK(field(fromFile, "StepCount") == field(typed, "StepCount"), "same steps from file and properties");
   CHECK(std::abs(fromFile->GetOutput()->GetBounds()[4] - typed->GetOutput()->GetBounds()[4]) < 1e-12,
@@ -283,6 +286,44 @@ void testMaterialFile()
   CHECK(unknownLog.contains("Material: preset 9 is not a shipped material"), "an unknown Material is named");
   CHECK(unknown->GetOutput()->GetNumberOfPoints() == 0, "an unknown Material gives an empty output");
 
+  // The field data shows the fabric in use in the panel's terms.
+  vtkDataArray* k = wool->GetOutput()->GetFieldData()->GetArray("kBending");
+  CHECK(k && k->GetNumberOfComponents() == 2 && std::abs(k->GetComponent(0, 0) - 0.08) < 1e-12 &&
+      std::abs(k->GetComponent(0, 1) - 0.10) < 1e-12,
+    "kBending in the field data is wool's B (weft 0.08, warp 0.10 gf cm^2/cm)");
+  CHECK(std::abs(field(wool, "dShear") + 0.25) < 1e-12, "dShear is -2HG/2 of wool");
+  CHECK(std::abs(field(wool, "ArealDensityUsed") - 0.22) < 1e-12, "wool's W");
+  auto scaled = smallSource();
+  scaled->SetMaterial(vtkClothSimulation::MATERIAL_WOOL);
+  scaled->SetM(2.0);
+  scaled->UpdateTimeStep(0.0);
+  k = scaled->GetOutput()->GetFieldData()->GetArray("kBending");
+  CHECK(k && std::abs(k->GetComponent(0, 0) - 0.16) < 1e-12, "M scales the preset's bending");
+
+  // A measured KES loop (.csv) replaces the bending loop with its fit: the
+  // shipped synthetic loop is cotton's, so with cotton's shear and weight typed
+  // in it runs as cotton.kes.
+  const std::string loop = std::string(CLOTH_DATA_DIR) + "/materials/cotton-bending-loop.csv";
+  auto fitted = smallSource();
+  fitted->SetArealDensity(0.12);
+  fitted->SetShearK(1.5);
+  fitted->SetShearD(-1.0);
+  fitted->SetMaterialFile(loop.c_str());
+  fitted->UpdateTimeStep(0.2);
+  CHECK(field(fitted, "StepCount") == field(fromFile, "StepCount"), "the fitted loop runs as cotton.kes");
+  CHECK(std::abs(fitted->GetOutput()->GetBounds()[4] - fromFile->GetOutput()->GetBounds()[4]) < 1e-9,
+    "and gives its shape");
+  CHECK(field(fitted, "LoopFitRmsError") >= 0.0 && field(fitted, "LoopFitRmsError") < 1e-6,
+    "the fit's rms error is reported, N: " << field(fitted, "LoopFitRmsError"));
+  CHECK(std::isnan(field(fromFile, "LoopFitRmsError")), "no fit error without a loop");
+  auto overPreset = smallSource();
+  overPreset->SetMaterial(vtkClothSimulation::MATERIAL_WOOL);
+  overPreset->SetMaterialFile(loop.c_str());
+  overPreset->UpdateTimeStep(0.0);
+  k = overPreset->GetOutput()->GetFieldData()->GetArray("kBending");
+  CHECK(k && std::abs(k->GetComponent(0, 1) - 0.2) < 1e-9, "a loop replaces the preset's bending");
+  CHECK(std::abs(field(overPreset, "kShear") - 0.6) < 1e-12, "and keeps the preset's shear");
+
   auto missing = smallSource();
   ErrorLog log(missing);
   missing->SetMaterialFile("/nonexistent/fabric.kes");
@@ -295,7 +336,8 @@ void testCantileverScene()
   // The strip of the virtual cantilever test, settled by viscous damping: its
   // Peirce bending length matches (B/W)^(1/3) (Core tests check the relaxation
   // in detail; here the scene and its field data through the pipeline).
-  const double rigidity = 2e-5, density = 0.2; // N m, kg/m^2
+  const double k = 0.2, density = 0.2;           // gf cm^2/cm, kg/m^2
+  const double rigidity = k * 9.80665e-5;        // N m
   const double expected = std::cbrt(rigidity / (density * 9.81));
   const int segments = 16;
   auto source = vtkSmartPointer<vtkClothSimulation>::New();
@@ -303,7 +345,7 @@ void testCantileverScene()
   source->SetResolution(segments + 2, 3);
   source->SetSpacing(2.0 * expected / segments);
   source->SetArealDensity(density);
-  source->SetBendingRigidity(rigidity, rigidity);
+  source->SetBendingK(k, k);
   const double l = 2.0 * expected;
   source->SetViscousDamping(2.0 * 3.516 * std::sqrt(rigidity / (density * l * l * l * l)));
   source->SetDuration(1.0);

@@ -51,15 +51,15 @@ set_tests_properties(Python.ExampleC0Study PROPERTIES LABELS "example"
   PASS_REGULAR_EXPRESSION "250 .*500 .*1000 .*2000 .*4000 +-?[0-9.]+ +[0-9.]+ +[0-9]+")
 
 # The cantilever scene reports a bending length close to (B / W)^(1/3): for
-# B = 2e-5 N m and w = 0.2 kg/m^2, c = 0.02168 m; the 24-segment strip gives
+# k = B = 0.20394 gf cm^2/cm (2e-5 N m) and w = 0.2 kg/m^2, c = 0.02168 m; the 24-segment strip gives
 # 0.0214 m (within 2 %; the regex accepts 0.0195 to 0.0239, i.e. 10 %).
 add_test(NAME Apps.ClothsimCantilever
-  COMMAND clothsim --scene cantilever --bending-rigidity 2e-5 2e-5 --threads 1)
+  COMMAND clothsim --scene cantilever --k-bending 0.20394 0.20394 --threads 1)
 set_tests_properties(Apps.ClothsimCantilever PROPERTIES PASS_REGULAR_EXPRESSION
   "\"bending_length_m\": 0\\.0(19[5-9]|2[0-2][0-9]|23[0-9])[0-9]*, \"expected_bending_length_m\": 0\\.0216[0-9]*, \"converged\": true")
 add_test(NAME Apps.ClothsimCantileverNeedsRigidity COMMAND clothsim --scene cantilever)
 set_tests_properties(Apps.ClothsimCantileverNeedsRigidity PROPERTIES PASS_REGULAR_EXPRESSION
-  "BendingRigidity \\(weft\\) must be > 0")
+  "kBending \\(weft\\) must be > 0")
 
 # Fitting a KES loop: the shipped synthetic cotton loop gives the paper's lines back.
 add_test(NAME Apps.ClothsimFitLoop

@@ -10,8 +10,8 @@ checks = support.Checks()
 
 NAN = float("nan")
 # property -> (good value, bad values); zero is legal for StretchDamping,
-# BendingRigidity, BendingHysteresis, ShearRigidity, ShearHysteresis,
-# ViscousDamping, C3, Gravity and Wind.
+# kBending, dBending, kShear, dShear, M, F, ViscousDamping, C3, Gravity and
+# Wind. The paper's d is <= 0, so a positive d is out of range.
 cases = {
     "Spacing": (1.0 / 16, [NAN, -1.0, 0.0]),
     "ArealDensity": (0.2, [NAN, -1.0, 0.0]),
@@ -23,12 +23,14 @@ cases = {
     "MinTimeStep": (1e-8, [NAN, -1.0, 0.0]),
     "MaxTimeStep": (1e-3, [NAN, -1.0, 0.0]),
     "Gravity": ([0.0, 0.0, -9.81], [[0.0, 0.0, NAN], [0.0, float("inf"), 0.0]]),
-    "BendingRigidity": ([0.0, 0.0], [[NAN, 0.0], [0.0, -1.0]]),
-    "BendingHysteresis": ([0.0, 0.0], [[NAN, 0.0], [0.0, -1.0]]),
-    "ShearRigidity": (0.0, [NAN, -1.0]),
-    "ShearHysteresis": (0.0, [NAN, -1.0]),
+    "kBending": ([0.0, 0.0], [[NAN, 0.0], [0.0, -1.0]]),
+    "dBending": ([0.0, 0.0], [[NAN, 0.0], [0.0, 0.01]]),
+    "kShear": (0.0, [NAN, -1.0]),
+    "dShear": (0.0, [NAN, 0.5]),
+    "M": (1.0, [NAN, -1.0]),
+    "F": (1.0, [NAN, -1.0]),
     "ViscousDamping": (0.0, [NAN, -1.0]),
-    "Scene": (0, [5, -1]),
+    "Scene": (0, [9, -1]),
     "C3": (0.0, [NAN, -1.0]),
     "Wind": ([0.0, 0.0, 0.0], [[NAN, 0.0, 0.0], [0.0, 0.0, float("-inf")]]),
     "Resolution": ([17, 17], [[1, 1], [0, 5], [-3, 17]]),
@@ -58,6 +60,19 @@ with support.CapturedErrors() as errors:
 os.unlink(f.name)
 checks.check("MaterialFile: %s:2: unit 'furlongs' is not a unit of W" % f.name in errors.text,
              "malformed material file: %r" % errors.text[:300])
+cloth.MaterialFile = ""
+
+# A measured KES loop that runs backwards on one branch: named with file and line.
+with tempfile.NamedTemporaryFile("w", suffix=".csv", delete=False) as f:
+    f.write("curvature [1/cm], moment [gf*cm/cm], branch\n0.5, 0.2, loading\n0.4, 0.2, loading\n")
+with support.CapturedErrors() as errors:
+    cloth.MaterialFile = f.name
+    cloth.UpdatePipeline(0.1)
+    points = servermanager.Fetch(cloth).GetNumberOfPoints()
+os.unlink(f.name)
+checks.check("MaterialFile: %s:3: not monotone" % f.name in errors.text,
+             "non-monotone loop file: %r" % errors.text[:300])
+checks.check(points == 0, "non-monotone loop file: output should be empty, has %d points" % points)
 cloth.MaterialFile = ""
 
 # Fixed again: the source simulates normally.
