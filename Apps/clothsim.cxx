@@ -18,6 +18,8 @@
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
 #include "vtkXMLPVDWriter.h"
 
 #include <omp.h>
@@ -27,6 +29,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -43,9 +46,15 @@ const char* const Usage = R"(usage: clothsim [options]
 Simulates a scene headless. hanging (the default) and wave (a free sheet
 released from a sine wave, Figures 11/14; use --gravity 0 0 0) write a ParaView
 .pvd time series; cantilever runs the virtual cantilever bending test (Peirce, ASTM D1388)
-on a strip clamped at one end and reports its bending length.
+on a strip clamped at one end and reports its bending length. kes-bending-weft,
+kes-bending-warp and kes-shear run the virtual KES bending (0, 2.5, -2.5, 0 /cm)
+and shear (0, 8, -8, 0 degrees) tests on a specimen of --resolution particles
+(quasi-static, over --duration), write the specimen's .pvd and the loop as a KES
+loop CSV beside it (<output>-loop.csv, readable by --fit-loop and --material),
+and report the KES reading (B and 2HB, or G, 2HG and 2HG5, KES units).
 
-  --scene NAME              hanging (default) | wave | cantilever
+  --scene NAME              hanging (default) | wave | cantilever |
+                            kes-bending-weft | kes-bending-warp | kes-shear
   --resolution NX NY        particles along x (weft) and z (warp), default 65 65
   --spacing M               rest distance between particles, m (default 0.015625)
   --preset NAME             shipped material: cotton | wool | wool-polyester |
@@ -177,9 +186,22 @@ Options parse(int argc, char* argv[], vtkClothSimulation* source)
       {
         source->SetScene(vtkClothSimulation::SCENE_WAVE);
       }
+      else if (options.scene == "kes-bending-weft")
+      {
+        source->SetScene(vtkClothSimulation::SCENE_KES_BENDING_WEFT);
+      }
+      else if (options.scene == "kes-bending-warp")
+      {
+        source->SetScene(vtkClothSimulation::SCENE_KES_BENDING_WARP);
+      }
+      else if (options.scene == "kes-shear")
+      {
+        source->SetScene(vtkClothSimulation::SCENE_KES_SHEAR);
+      }
       else if (options.scene != "cantilever")
       {
-        throw UsageError("unknown scene '" + options.scene + "' (available: hanging, wave, cantilever)");
+        throw UsageError("unknown scene '" + options.scene +
+          "' (available: hanging, wave, cantilever, kes-bending-weft, kes-bending-warp, kes-shear)");
       }
     }
     else if (a == "--resolution")
@@ -517,6 +539,54 @@ int runCantilever(const Options& options, vtkClothSimulation* source, int thread
   return 0;
 }
 
+/// Writes a KES scene's loop beside the .pvd (when writing) and returns its
+/// reading as JSON members (", \"B_gf_cm2_per_cm\": ..."); empty on failure.
+std::string reportKesTest(const Options& options, vtkClothSimulation* source, vtkPolyData* last)
+{
+  vtkTable* table = vtkTable::SafeDownCast(source->GetOutputDataObject(1));
+  const bool bending = options.scene != "kes-shear";
+  std::ostringstream json;
+  if (options.write && table && table->GetNumberOfColumns() == 3)
+  {
+    const double xScale = bending ? cloth::kes::curvature(1.0) : cloth::kes::degree;
+    const double yScale = bending ? cloth::kes::bendingMoment(1.0) : cloth::kes::forcePerLength(1.0);
+    std::vector<cloth::KesLoopPoint> loop;
+    vtkDataArray* x = vtkDataArray::SafeDownCast(table->GetColumn(0));
+    vtkDataArray* y = vtkDataArray::SafeDownCast(table->GetColumn(1));
+    vtkStringArray* branch = vtkStringArray::SafeDownCast(table->GetColumn(2));
+    for (vtkIdType k = 0; k < table->GetNumberOfRows(); ++k)
+    {
+      loop.push_back({ x->GetTuple1(k) * xScale, y->GetTuple1(k) * yScale, branch->GetValue(k) == "loading" });
+    }
+    std::string path = options.output;
+    if (path.size() > 4 && path.compare(path.size() - 4, 4, ".pvd") == 0)
+    {
+      path.resize(path.size() - 4);
+    }
+    path += "-loop.csv";
+    std::ofstream out(path);
+    cloth::writeKesLoop(out, loop, bending, "virtual KES " + options.scene.substr(4) + " test (clothsim)");
+    if (!out)
+    {
+      std::cerr << "clothsim: cannot write " << path << "\n";
+      return "";
+    }
+    json << ", \"loop\": " << jsonString(path);
+  }
+  if (bending)
+  {
+    json << ", \"B_gf_cm2_per_cm\": " << jsonNumber(fieldValue(last, "B"))
+         << ", \"2HB_gf_cm_per_cm\": " << jsonNumber(fieldValue(last, "2HB"));
+  }
+  else
+  {
+    json << ", \"G_gf_per_cm_deg\": " << jsonNumber(fieldValue(last, "G"))
+         << ", \"2HG_gf_per_cm\": " << jsonNumber(fieldValue(last, "2HG"))
+         << ", \"2HG5_gf_per_cm\": " << jsonNumber(fieldValue(last, "2HG5"));
+  }
+  return json.str();
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -607,6 +677,15 @@ int main(int argc, char* argv[])
   }
 
   vtkPolyData* last = source->GetOutput();
+  std::string kesFigures;
+  if (options.scene.rfind("kes-", 0) == 0)
+  {
+    kesFigures = reportKesTest(options, source, last);
+    if (kesFigures.empty())
+    {
+      return 1;
+    }
+  }
   const double particles = static_cast<double>(last->GetNumberOfPoints());
   const double steps = fieldValue(last, "StepCount");
   double bounds[6];
@@ -627,7 +706,7 @@ int main(int argc, char* argv[])
             << ", \"flatness_deviation_m\": " << jsonNumber(fieldValue(last, "FlatnessDeviation"))
             << ", \"peak_strain\": " << jsonNumber(reporter.peakStrain)
             << ", \"min_z\": " << jsonNumber(bounds[4])
-            << ", \"kinetic_energy_J\": " << jsonNumber(fieldValue(last, "KineticEnergy"))
+            << ", \"kinetic_energy_J\": " << jsonNumber(fieldValue(last, "KineticEnergy")) << kesFigures
             << ", \"output\": " << (options.write ? jsonString(options.output) : "null") << "}"
             << std::endl;
   return 0;

@@ -28,6 +28,7 @@ add_library(ClothCore
   "${CMAKE_CURRENT_BINARY_DIR}/MaterialPresetText.cxx"
   Simulation.cxx
   SimulationParameters.cxx
+  VirtualKesTest.cxx
   WaveScene.cxx)
 target_include_directories(ClothCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ClothCore PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)

@@ -20,6 +20,8 @@ namespace cloth
 namespace
 {
 
+/// The cells of a line, trimmed; a cell in double quotes (as ParaView's CSV
+/// writer quotes its header and string columns) loses its quotes.
 std::vector<std::string> splitCsv(const std::string& line)
 {
   std::vector<std::string> cells;
@@ -27,7 +29,12 @@ std::vector<std::string> splitCsv(const std::string& line)
   std::string cell;
   while (std::getline(in, cell, ','))
   {
-    cells.push_back(trim(cell));
+    cell = trim(cell);
+    if (cell.size() >= 2 && cell.front() == '"' && cell.back() == '"')
+    {
+      cell = cell.substr(1, cell.size() - 2);
+    }
+    cells.push_back(cell);
   }
   return cells;
 }
@@ -181,6 +188,30 @@ KesLoopFit fitKesLoop(const std::string& path)
   fit.maxError = residual.cwiseAbs().maxCoeff();
   fit.points = static_cast<int>(xs.size());
   return fit;
+}
+
+void writeKesLoop(std::ostream& out, const std::vector<KesLoopPoint>& loop, bool bending, const std::string& comment)
+{
+  if (!comment.empty())
+  {
+    std::istringstream lines(comment);
+    std::string line;
+    while (std::getline(lines, line))
+    {
+      out << "# " << line << "\n";
+    }
+  }
+  const double xScale = bending ? kes::curvature(1.0) : kes::degree;
+  const double yScale = bending ? kes::bendingMoment(1.0) : kes::forcePerLength(1.0);
+  out << (bending ? "curvature [1/cm], moment [gf*cm/cm], branch\n" : "angle [deg], force [gf/cm], branch\n");
+  const std::streamsize precision = out.precision(10);
+  for (const KesLoopPoint& p : loop)
+  {
+    // + 0.0 turns a -0 into 0.
+    out << p.deformation / xScale + 0.0 << ", " << p.response / yScale + 0.0 << ", " << (p.loading ? "loading" : "unloading")
+        << "\n";
+  }
+  out.precision(precision);
 }
 
 void applyLoopFit(const KesLoopFit& fit, ModelParameters& model)

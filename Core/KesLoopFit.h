@@ -9,17 +9,30 @@
 // and a branch column, then one row per point:
 //   curvature [1/cm], moment [gf*cm/cm], branch      (bending; or [1/m], [N])
 //   angle [deg], force [gf/cm], branch               (shear; or [rad], [N/m])
-// with branch "loading" or "unloading". Rows of one branch must move in its
+// with branch "loading" or "unloading". Cells may be in double quotes, so the
+// KES Loop table of the virtual KES scenes saved from ParaView as CSV reads back. Rows of one branch must move in its
 // direction (a loading row's x above the previous loading row's, unless it starts
 // a new sweep after an unloading row).
 #pragma once
 
 #include "SimulationParameters.h"
 
+#include <ostream>
 #include <string>
+#include <vector>
 
 namespace cloth
 {
+
+/// One sample of a loop, SI: curvature (1/m) and moment per width (N m/m = N),
+/// or shear angle (rad) and force per length (N/m). `loading` is true on the
+/// rows where the deformation grows (the "loading" branch of the CSV).
+struct KesLoopPoint
+{
+  double deformation;
+  double response;
+  bool loading;
+};
 
 struct KesLoopFit
 {
@@ -34,6 +47,11 @@ struct KesLoopFit
 /// Reads and fits a loop file; throws std::invalid_argument naming the file and
 /// line for a malformed, empty or non-monotone file or an unknown unit.
 KesLoopFit fitKesLoop(const std::string& path);
+
+/// Writes a loop in this format, in KES units (curvature [1/cm], moment
+/// [gf*cm/cm], or angle [deg], force [gf/cm]), after a '#' comment line each of
+/// `comment` (may be empty); fitKesLoop reads it back.
+void writeKesLoop(std::ostream& out, const std::vector<KesLoopPoint>& loop, bool bending, const std::string& comment);
 
 /// Uses a fitted loop as the fabric's: a bending fit sets B and 2HB of both the
 /// weft and the warp yarns (one loop is one measurement), a shear fit G and 2HG.

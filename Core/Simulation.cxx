@@ -25,6 +25,10 @@ ClothState makeScene(const SceneParameters& scene, const ModelParameters& model)
       return makeCantileverStrip(scene, model);
     case SceneKind::Wave:
       return makeWaveSheet(scene, model);
+    case SceneKind::KesBendingWeft:
+    case SceneKind::KesBendingWarp:
+    case SceneKind::KesShear:
+      throw std::invalid_argument("Scene: the KES tests are quasi-static, run by VirtualKesTest, not simulated");
     case SceneKind::Hanging:
       break;
   }

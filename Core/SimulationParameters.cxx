@@ -36,10 +36,10 @@ void validate(const SceneParameters& scene)
 {
   validateGrid(ClothGrid{ scene.nx, scene.ny, scene.spacing });
   if (scene.kind != SceneKind::Hanging && scene.kind != SceneKind::Cantilever &&
-    scene.kind != SceneKind::Wave)
+    scene.kind != SceneKind::Wave && !isKesTest(scene.kind))
   {
-    throw std::invalid_argument(
-      "Scene must be 0 (hanging cloth), 1 (cantilever strip) or 2 (wave to plane)");
+    throw std::invalid_argument("Scene must be 0 (hanging cloth), 1 (cantilever strip), 2 (wave to plane), "
+                                "3 (KES bending, weft), 4 (KES bending, warp) or 5 (KES shear)");
   }
   requirePositive("waveLength", scene.waveLength, true);
   requirePositive("waveAmplitude", scene.waveAmplitude, true);

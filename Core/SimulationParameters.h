@@ -21,8 +21,20 @@ enum class SceneKind
 {
   Hanging = 0,   // a cloth hanging in the x-z plane from its top row (HangingScene.h)
   Cantilever = 1, // a horizontal strip clamped at one end (CantileverScene.h)
-  Wave = 2        // a free sheet released from a sinusoidal shape (WaveScene.h)
+  Wave = 2,       // a free sheet released from a sinusoidal shape (WaveScene.h)
+  // The quasi-static virtual KES tests (VirtualKesTest.h), run by that class
+  // rather than by Simulation: the weft or the warp yarns bent, or the weave
+  // sheared, through the instrument's cycle.
+  KesBendingWeft = 3,
+  KesBendingWarp = 4,
+  KesShear = 5
 };
+
+/// True for the virtual KES test scenes.
+inline bool isKesTest(SceneKind kind)
+{
+  return kind == SceneKind::KesBendingWeft || kind == SceneKind::KesBendingWarp || kind == SceneKind::KesShear;
+}
 
 struct SceneParameters
 {

@@ -16,12 +16,18 @@
         in kg/m^2).
       </Documentation>
 
+      <OutputPort name="Cloth" index="0" />
+      <OutputPort name="KES Loop" index="1" />
+
       <IntVectorProperty name="Scene" command="SetScene"
         number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Hanging Cloth" />
           <Entry value="1" text="Cantilever Strip" />
           <Entry value="2" text="Wave To Plane" />
+          <Entry value="3" text="KES Bending Test (Weft)" />
+          <Entry value="4" text="KES Bending Test (Warp)" />
+          <Entry value="5" text="KES Shear Test" />
         </EnumerationDomain>
         <Documentation>
           Hanging Cloth: the cloth hangs in the x-z plane (z up) from its top row, pinned as
@@ -34,7 +40,21 @@
           (amplitude a tenth of the wavelength); the output adds FlatnessDeviation (m, rms
           distance from the best-fit plane): it goes to 0 without Bending Hysteresis and
           stays, growing with the loop width, with it. Set Gravity to 0 0 0 to watch it
-          in place.
+          in place. KES Bending Test (Weft, Warp) and KES Shear Test: the virtual KES-FB2
+          and KES-FB1 instruments, quasi-static. A specimen of Resolution particles spanning
+          the instrument's gauge (1 cm between the bending clamps, 5 cm between the shear
+          clamps; Spacing is not used) is bent through 0, +2.5, -2.5, 0 /cm (pure bending of
+          the weft or the warp yarns) or sheared through 0, +8, -8, 0 degrees over
+          [0, Duration]; its moment per width or shear force per length is read from the
+          forces by virtual work. The second output port ("KES Loop") is the loop so far, a
+          table in KES units: show it in a Line Chart View with "Use Index For X Axis" off
+          and the curvature or angle column as X Array. Saved as CSV (File, Save Data) it
+          is a loop file that Material File accepts. The field data adds the KES reading of
+          the loop, in KES units, once the cycle is complete: B and 2HB (bending; slope
+          between 0.5 and 1.5 /cm and width at 1 /cm, averaged over both sides), or G, 2HG
+          and 2HG5 (shear; slope between 0.5 and 5 degrees, widths at 0.5 and 5 degrees),
+          and the imposed Deformation (1/cm or degrees). Gravity, C3 and Viscous Damping
+          are not part of the test.
         </Documentation>
       </IntVectorProperty>
 

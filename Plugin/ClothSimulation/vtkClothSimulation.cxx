@@ -7,7 +7,9 @@
 #include "CantileverScene.h"
 #include "KesLoopFit.h"
 #include "Parameterization.h"
+#include "KesUnits.h"
 #include "Simulation.h"
+#include "VirtualKesTest.h"
 #include "WaveScene.h"
 #include "vtkClothSimulationParameters.h"
 
@@ -24,6 +26,8 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -36,6 +40,7 @@
 struct vtkClothSimulation::vtkInternals
 {
   std::unique_ptr<cloth::Simulation> Simulation;
+  std::unique_ptr<cloth::VirtualKesTest> KesTest; // the KES scenes instead
   std::optional<cloth::KesLoopFit> LoopFit; // a .csv MaterialFile's fit
   vtkTimeStamp BuildTime; // when Simulation was built from the properties
 };
@@ -83,11 +88,9 @@ vtkSmartPointer<vtkDoubleArray> vectorArray(
 }
 
 /// The cloth as a quad mesh with its per-particle and global results.
-void fillOutput(const cloth::Simulation& sim, int scene, vtkPolyData* output)
+void fillOutput(const cloth::ClothState& s, const cloth::ForceField& f, const cloth::ForceSummary& summary,
+  const cloth::ModelParameters& model, int scene, vtkPolyData* output)
 {
-  const cloth::ClothState& s = sim.state();
-  const cloth::ForceField& f = sim.forces();
-  const cloth::ForceSummary& summary = sim.summary();
   const vtkIdType n = static_cast<vtkIdType>(s.size());
 
   vtkNew<vtkPoints> points;
@@ -165,12 +168,12 @@ void fillOutput(const cloth::Simulation& sim, int scene, vtkPolyData* output)
   addScalar(fd, "MaxStrain", summary.strainMax);
   // The fabric in use, in the panel's terms: a preset or a file does not change
   // the fields of the panel, so this is where its values are shown.
-  const cloth::Parameterization fabric = cloth::parameterizationOf(sim.model());
+  const cloth::Parameterization fabric = cloth::parameterizationOf(model);
   addPair(fd, "kBending", fabric.bendingK);
   addPair(fd, "dBending", fabric.bendingD);
   addScalar(fd, "kShear", fabric.shearK);
   addScalar(fd, "dShear", fabric.shearD);
-  addScalar(fd, "ArealDensityUsed", sim.model().arealDensity);
+  addScalar(fd, "ArealDensityUsed", model.arealDensity);
   if (scene == vtkClothSimulation::SCENE_WAVE)
   {
     addScalar(fd, "FlatnessDeviation", cloth::flatnessDeviation(s));
@@ -181,7 +184,51 @@ void fillOutput(const cloth::Simulation& sim, int scene, vtkPolyData* output)
     const double angle = cloth::cantileverTipAngle(s);
     addScalar(fd, "TipAngle", angle * 180.0 / vtkMath::Pi());
     addScalar(fd, "BendingLength", cloth::peirceBendingLength((s.grid.nx - 2) * s.grid.spacing, angle));
-    addScalar(fd, "ExpectedBendingLength", cloth::expectedBendingLength(sim.model()));
+    addScalar(fd, "ExpectedBendingLength", cloth::expectedBendingLength(model));
+  }
+}
+
+/// The KES test's loop as a table in KES units (the columns of a loop CSV, so a
+/// table saved from ParaView can be read back as a MaterialFile), and its
+/// reading and imposed deformation as field data of the specimen.
+void fillKesOutput(const cloth::VirtualKesTest& test, vtkPolyData* output, vtkTable* table)
+{
+  const bool bending = test.kind() != cloth::KesTestKind::Shear;
+  const double xScale = bending ? cloth::kes::curvature(1.0) : cloth::kes::degree;
+  const double yScale = bending ? cloth::kes::bendingMoment(1.0) : cloth::kes::forcePerLength(1.0);
+  const auto& loop = test.loop();
+  const vtkIdType n = static_cast<vtkIdType>(loop.size());
+  vtkNew<vtkDoubleArray> x, y;
+  x->SetName(bending ? "curvature [1/cm]" : "angle [deg]");
+  y->SetName(bending ? "moment [gf*cm/cm]" : "force [gf/cm]");
+  vtkNew<vtkStringArray> branch;
+  branch->SetName("branch");
+  x->SetNumberOfTuples(n);
+  y->SetNumberOfTuples(n);
+  branch->SetNumberOfValues(n);
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    x->SetValue(k, loop[k].deformation / xScale);
+    y->SetValue(k, loop[k].response / yScale);
+    branch->SetValue(k, loop[k].loading ? "loading" : "unloading");
+  }
+  table->AddColumn(x);
+  table->AddColumn(y);
+  table->AddColumn(branch);
+
+  const cloth::KesReading r = cloth::readKesLoop(loop, test.kind());
+  vtkFieldData* fd = output->GetFieldData();
+  addScalar(fd, "Deformation", test.deformationAt(test.fraction()) / xScale);
+  if (bending)
+  {
+    addScalar(fd, "B", r.rigidity / cloth::kes::bendingRigidity(1.0));
+    addScalar(fd, "2HB", r.width / cloth::kes::bendingMoment(1.0));
+  }
+  else
+  {
+    addScalar(fd, "G", r.rigidity / cloth::kes::shearRigidity(1.0));
+    addScalar(fd, "2HG", r.width / cloth::kes::forcePerLength(1.0));
+    addScalar(fd, "2HG5", r.width5 / cloth::kes::forcePerLength(1.0));
   }
 }
 
@@ -217,6 +264,17 @@ vtkClothSimulation::vtkClothSimulation()
   , Internals(new vtkInternals)
 {
   this->SetNumberOfInputPorts(0);
+  this->SetNumberOfOutputPorts(2);
+}
+
+int vtkClothSimulation::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
+    return 1;
+  }
+  return this->Superclass::FillOutputPortInformation(port, info);
 }
 
 vtkClothSimulation::~vtkClothSimulation()
@@ -260,9 +318,11 @@ bool vtkClothSimulation::CheckTimeProperties()
 int vtkClothSimulation::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
-  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  for (int port = 0; port < 2; ++port)
+  {
+    outputVector->GetInformationObject(port)->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+    outputVector->GetInformationObject(port)->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  }
   if (!this->CheckTimeProperties())
   {
     return 0;
@@ -280,11 +340,14 @@ int vtkClothSimulation::RequestInformation(
   {
     times.push_back(this->Duration);
   }
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(),
-    static_cast<int>(times.size()));
   // TIME_RANGE must accompany TIME_STEPS or the pipeline never re-executes.
   const double range[2] = { 0.0, this->Duration };
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  for (int port = 0; port < 2; ++port)
+  {
+    vtkInformation* outInfo = outputVector->GetInformationObject(port);
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), static_cast<int>(times.size()));
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  }
   return 1;
 }
 
@@ -293,14 +356,21 @@ int vtkClothSimulation::RequestData(
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkPolyData* output = vtkPolyData::GetData(outInfo);
+  vtkInformation* loopInfo = outputVector->GetInformationObject(1);
+  vtkTable* loop = vtkTable::GetData(loopInfo);
   if (!this->CheckTimeProperties())
   {
     return 0;
   }
+  // The time asked of either port (a chart may ask for the loop alone).
   double time = 0.0;
   if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
   {
     time = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  }
+  else if (loopInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    time = loopInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
   }
   if (!std::isfinite(time))
   {
@@ -308,6 +378,10 @@ int vtkClothSimulation::RequestData(
     return 0;
   }
   time = std::max(0.0, std::min(time, this->Duration));
+  if (this->Scene >= SCENE_KES_BENDING_WEFT && this->Scene <= SCENE_KES_SHEAR)
+  {
+    return this->RunKesTest(time, output, loop) ? 1 : 0;
+  }
 
   vtkInternals& internals = *this->Internals;
   const bool stale = !internals.Simulation || this->GetMTime() > internals.BuildTime;
@@ -329,6 +403,7 @@ int vtkClothSimulation::RequestData(
       const cloth::StepControl control = cloth::stepControl(this);
       auto rebuilt = std::make_unique<cloth::Simulation>(scene, model, control);
       internals.Simulation = std::move(rebuilt);
+      internals.KesTest.reset();
       internals.LoopFit.reset();
       if (fit.points > 0)
       {
@@ -360,14 +435,62 @@ int vtkClothSimulation::RequestData(
   }
   this->StepsComputed += sim.state().stepCount - stepsBefore;
 
-  fillOutput(sim, this->Scene, output);
-  if (internals.LoopFit)
-  {
-    addScalar(output->GetFieldData(), "LoopFitRmsError", internals.LoopFit->rmsError);
-    addScalar(output->GetFieldData(), "LoopFitMaxError", internals.LoopFit->maxError);
-  }
+  fillOutput(sim.state(), sim.forces(), sim.summary(), sim.model(), this->Scene, output);
+  this->AddLoopFit(output);
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), sim.state().time);
+  loop->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), sim.state().time);
   return 1;
+}
+
+void vtkClothSimulation::AddLoopFit(vtkPolyData* output)
+{
+  if (this->Internals->LoopFit)
+  {
+    addScalar(output->GetFieldData(), "LoopFitRmsError", this->Internals->LoopFit->rmsError);
+    addScalar(output->GetFieldData(), "LoopFitMaxError", this->Internals->LoopFit->maxError);
+  }
+}
+
+bool vtkClothSimulation::RunKesTest(double time, vtkPolyData* output, vtkTable* loop)
+{
+  vtkInternals& internals = *this->Internals;
+  const double fraction = time / this->Duration;
+  const bool stale = !internals.KesTest || this->GetMTime() > internals.BuildTime;
+  try
+  {
+    if (stale || fraction < internals.KesTest->fraction())
+    {
+      cloth::KesLoopFit fit; // points stays 0 unless a loop was fitted
+      const cloth::SceneParameters scene = cloth::sceneParameters(this);
+      cloth::validate(scene);
+      const cloth::ModelParameters model = cloth::modelParameters(this, &fit);
+      auto rebuilt = std::make_unique<cloth::VirtualKesTest>(
+        cloth::kesTestKind(scene.kind), scene.nx, scene.ny, model);
+      internals.KesTest = std::move(rebuilt);
+      internals.Simulation.reset();
+      internals.BuildTime.Modified();
+      internals.LoopFit.reset();
+      if (fit.points > 0)
+      {
+        internals.LoopFit = fit;
+      }
+    }
+    internals.KesTest->advanceTo(fraction);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return false;
+  }
+  const cloth::VirtualKesTest& test = *internals.KesTest;
+  fillOutput(test.state(), test.forces(), test.summary(), test.model(), this->Scene, output);
+  fillKesOutput(test, output, loop);
+  // The specimen has no clock of its own: its time is the point of the cycle.
+  vtkDoubleArray::SafeDownCast(output->GetFieldData()->GetArray("SimulationTime"))->SetValue(0, time);
+  this->AddLoopFit(output);
+  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
+  loop->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
+  return true;
 }
 
 void vtkClothSimulation::PrintSelf(ostream& os, vtkIndent indent)

@@ -18,6 +18,9 @@
  * GravityEnergy (J), and
  * MaxStrain.
  *
+ * Output port 1: the loop of the virtual KES test scenes, a vtkTable (empty for
+ * the other scenes).
+ *
  * Parameter values are checked when the pipeline executes, not in the setters:
  * a NaN, negative or out-of-range value gives an error naming the property and an
  * empty output, and the cached simulation is left as it was.
@@ -27,6 +30,8 @@
 
 #include "vtkClothSimulationModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
+
+class vtkTable;
 
 class VTKCLOTHSIMULATION_EXPORT vtkClothSimulation : public vtkPolyDataAlgorithm
 {
@@ -40,7 +45,10 @@ public:
   {
     SCENE_HANGING = 0,   // the cloth hangs in the x-z plane from its top row
     SCENE_CANTILEVER = 1, // a horizontal strip clamped at x = 0 (ASTM D1388)
-    SCENE_WAVE = 2        // a free sheet released from a sine wave (Figures 11, 14)
+    SCENE_WAVE = 2,       // a free sheet released from a sine wave (Figures 11, 14)
+    SCENE_KES_BENDING_WEFT = 3, // virtual KES-FB2 pure bending test of the weft yarns
+    SCENE_KES_BENDING_WARP = 4, // the same for the warp yarns
+    SCENE_KES_SHEAR = 5         // virtual KES-FB1 shear test
   };
 
   /// Pinning choices (values of the Pinning property).
@@ -72,7 +80,17 @@ public:
   /// output adds TipAngle (degrees), BendingLength and ExpectedBendingLength (m);
   /// or SCENE_WAVE: a free sheet in the x-y plane released from two periods of a
   /// sine along x (amplitude a tenth of the wavelength), for which the output
-  /// adds FlatnessDeviation (m, rms distance from the best-fit plane).
+  /// adds FlatnessDeviation (m, rms distance from the best-fit plane); or
+  /// SCENE_KES_BENDING_WEFT / _WARP / SCENE_KES_SHEAR: the virtual KES tests
+  /// (Core/VirtualKesTest.h), quasi-static: the specimen (Resolution particles
+  /// over the instrument's gauge, 1 cm for bending, 5 cm for shear; Spacing is
+  /// not used) is bent through 0 -> 2.5 -> -2.5 -> 0 /cm or sheared through
+  /// 0 -> 8 -> -8 -> 0 degrees over [0, Duration]. Output port 1 is then the
+  /// loop so far as a vtkTable, in KES units (Curvature [1/cm] and
+  /// Moment [gf*cm/cm], or Angle [deg] and Force [gf/cm], and Branch), and the
+  /// field data adds the KES reading of the loop (B and 2HB, or G, 2HG and
+  /// 2HG5, KES units; NaN until the cycle is complete) and the imposed
+  /// Deformation (1/cm or degrees). For the other scenes port 1 is empty.
   vtkSetMacro(Scene, int);
   vtkGetMacro(Scene, int);
   ///@}
@@ -241,6 +259,7 @@ protected:
   vtkClothSimulation();
   ~vtkClothSimulation() override;
 
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -276,6 +295,11 @@ private:
   void operator=(const vtkClothSimulation&) = delete;
 
   bool CheckTimeProperties();
+  /// Builds (when stale or asked for an earlier time) and advances the KES
+  /// test of a KES scene; false after an error.
+  bool RunKesTest(double time, vtkPolyData* output, vtkTable* loop);
+  /// The field data of a .csv MaterialFile's fit, when one was used.
+  void AddLoopFit(vtkPolyData* output);
 
   struct vtkInternals;
   vtkInternals* Internals;

@@ -1,8 +1,6 @@
-// Bending hysteresis (sections 3.3, 4.2): the branch rule, and a virtual KES
-// bending test - a sheet bent kinematically through the KES cycle 0 -> +2.5 ->
-// -2.5 -> 0 1/cm, its moment read from the assembled forces by virtual work -
-// that gives back the material's B and 2HB, dissipates energy, and rests off
-// flat when unloaded (the deformed equilibrium of Figure 14).
+// Bending hysteresis (sections 3.3, 4.2): the branch rule, and a swinging cloth
+// that loses energy to the loop. The virtual KES bending test, which reads the
+// loop back, is TestVirtualKesTest.cxx.
 #include "BendingHysteresis.h"
 #include "HysteresisState.h"
 #include "ForceAssembly.h"
@@ -51,88 +49,6 @@ TEST(BendingHysteresis, ShortExponentialIsExact)
   {
     EXPECT_NEAR(expOfMinus(x), std::exp(-x), 4e-16) << x;
   }
-}
-
-namespace
-{
-constexpr double Sigma = 0.002; // m: 2.5 / cm keeps sigma K well below 2
-
-/// Places an nx x ny sheet with its weft yarns on a circle of signed curvature K
-/// (1/m), chord sigma between neighbours; the warp stays straight along z.
-void bend(ClothState& s, double curvature)
-{
-  const double step = 2.0 * std::asin(0.5 * Sigma * curvature);
-  for (int i = 0; i < s.grid.ny; ++i)
-  {
-    for (int j = 0; j < s.grid.nx; ++j)
-    {
-      const std::size_t p = s.grid.index(i, j);
-      if (std::abs(curvature) < 1e-9)
-      {
-        s.x[p] = j * Sigma;
-        s.y[p] = 0.0;
-      }
-      else
-      {
-        s.x[p] = std::sin(j * step) / curvature;
-        s.y[p] = (1.0 - std::cos(j * step)) / curvature;
-      }
-      s.z[p] = i * Sigma;
-    }
-  }
-}
-
-/// The KES cycle on the sheet (moment per width against curvature).
-std::vector<fixtures::LoopPoint> kesBendingLoop(const ModelParameters& model)
-{
-  const int nx = 9, ny = 4;
-  const double step = kes::curvature(0.01);
-  return fixtures::virtualWorkLoop(fixtures::perturbedSheet(nx, ny, Sigma, 0.0, 1), model, bend,
-    fixtures::kesCycle(kes::curvature(2.5), step), (nx - 2) * Sigma * (ny - 1) * Sigma, 1e-4);
-}
-
-double momentAt(const std::vector<fixtures::LoopPoint>& loop, double k, bool loading)
-{
-  return fixtures::loopValueAt(loop, k, loading, kes::curvature(0.01));
-}
-} // namespace
-
-TEST(BendingHysteresis, VirtualKesBendingTestGivesBackBAnd2HBForEachMaterial)
-{
-  for (const char* file : { "cotton.kes", "wool.kes", "wool-polyester.kes" })
-  {
-    const Material material = readMaterialFile(std::string(CLOTH_DATA_DIR) + "/materials/" + file);
-    ModelParameters model = fixtures::internalOnly(100.0);
-    applyMaterial(material, model);
-    model.shearRigidity = 0.0;
-    model.bendingHysteresisTransition = kes::curvature(0.05);
-    const std::vector<fixtures::LoopPoint> loop = kesBendingLoop(model);
-
-    // KES reading: B is the slope of the loading branch between 0.5 and 1.5 /cm,
-    // 2HB its width at 1 /cm.
-    const double k1 = kes::curvature(0.5), k2 = kes::curvature(1.5), k = kes::curvature(1.0);
-    const double slope = (momentAt(loop, k2, true) - momentAt(loop, k1, true)) / (k2 - k1);
-    const double width = momentAt(loop, k, true) - momentAt(loop, k, false);
-    EXPECT_NEAR(slope, material.bendingRigidityWeft, 0.05 * material.bendingRigidityWeft) << file;
-    EXPECT_NEAR(width, material.bendingHysteresisWeft, 0.05 * material.bendingHysteresisWeft) << file;
-
-    // The loop dissipates: the work done over the closed cycle is positive.
-    EXPECT_GT(fixtures::loopWork(loop), 0.5 * width * 2.0 * kes::curvature(2.5)) << file; // about 2HB x 2 Kmax
-    // Unloading from +2.5 /cm, the moment vanishes off flat, at K = (2HB/2) / B.
-    const double rest = 0.5 * material.bendingHysteresisWeft / material.bendingRigidityWeft;
-    EXPECT_GT(momentAt(loop, rest + kes::curvature(0.1), false), 0.0) << file;
-    EXPECT_LT(momentAt(loop, rest - kes::curvature(0.1), false), 0.0) << file;
-  }
-}
-
-TEST(BendingHysteresis, ElasticWithoutWidth)
-{
-  ModelParameters model = fixtures::internalOnly(100.0);
-  model.bendingRigidityWeft = 1e-5;
-  const std::vector<fixtures::LoopPoint> loop = kesBendingLoop(model);
-  const double k = kes::curvature(1.0);
-  EXPECT_NEAR(momentAt(loop, k, true), momentAt(loop, k, false), 1e-9);
-  EXPECT_NEAR(momentAt(loop, k, true), 1e-5 * k, 1e-3 * 1e-5 * k);
 }
 
 TEST(BendingHysteresis, HangingClothLosesEnergyToTheLoop)

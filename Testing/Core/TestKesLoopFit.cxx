@@ -86,4 +86,10 @@ TEST(KesLoopFit, BadFilesNameTheFileAndLine)
     }
   }
   EXPECT_NO_THROW(fitKesLoop(writeFile("good.csv", good)));
+  // As ParaView's CSV writer quotes a table's header and string cells.
+  const KesLoopFit quoted = fitKesLoop(writeFile("quoted.csv",
+    "\"curvature [1/cm]\",\"moment [gf*cm/cm]\",\"branch\"\n0.5,0.2,\"loading\"\n1.0,0.3,\"loading\"\n"
+    "0.5,0.0,\"unloading\"\n"));
+  EXPECT_EQ(quoted.points, 3);
+  EXPECT_NEAR(quoted.rigidity, fitKesLoop(writeFile("good.csv", good)).rigidity, 1e-15);
 }

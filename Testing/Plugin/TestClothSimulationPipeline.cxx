@@ -11,6 +11,8 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTable.h"
+#include "vtkVariant.h"
 
 #include <cmath>
 #include <functional>
@@ -364,6 +366,71 @@ void testCantileverScene()
 
 } // namespace
 
+void testKesScenes()
+{
+  // The virtual KES bending test of the Cotton preset through the pipeline: the
+  // loop grows on port 1 as time goes on, the reading appears once the cycle is
+  // complete and gives cotton's B and 2HB back; time going back rebuilds.
+  auto source = vtkSmartPointer<vtkClothSimulation>::New();
+  source->SetScene(vtkClothSimulation::SCENE_KES_BENDING_WEFT);
+  source->SetMaterial(vtkClothSimulation::MATERIAL_COTTON);
+  source->SetResolution(9, 5);
+  source->SetDuration(1.0);
+  source->SetOutputInterval(0.125);
+  source->UpdateInformation();
+  CHECK(source->GetOutputInformation(1)->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()) == 9,
+    "the loop port advertises the same times");
+  source->UpdateTimeStep(0.25);
+  vtkTable* table = vtkTable::SafeDownCast(source->GetOutputDataObject(1));
+  CHECK(table && table->GetNumberOfColumns() == 3, "port 1 is the loop table");
+  if (!table || table->GetNumberOfColumns() != 3)
+  {
+    return;
+  }
+  CHECK(std::string(table->GetColumnName(0)) == "curvature [1/cm]" &&
+      std::string(table->GetColumnName(1)) == "moment [gf*cm/cm]" && std::string(table->GetColumnName(2)) == "branch",
+    "the columns of a KES loop CSV");
+  CHECK(table->GetNumberOfRows() == 101, "a quarter cycle sampled every 0.025 /cm, got " << table->GetNumberOfRows());
+  CHECK(std::abs(field(source, "Deformation") - 2.5) < 1e-12, "at a quarter of the cycle the specimen is at 2.5 /cm");
+  CHECK(std::isnan(field(source, "B")), "no reading before the cycle is complete");
+  const double peak = table->GetValue(100, 1).ToDouble();
+  CHECK(std::abs(peak - (0.2 * 2.5 + 0.1)) < 0.01, "moment at 2.5 /cm on loading = kK - d = 0.6 gf cm/cm, got " << peak);
+  source->UpdateTimeStep(1.0);
+  table = vtkTable::SafeDownCast(source->GetOutputDataObject(1));
+  CHECK(table->GetNumberOfRows() == 401, "the whole cycle, got " << table->GetNumberOfRows());
+  CHECK(std::abs(field(source, "B") - 0.2) < 0.01, "B of cotton within 5 %, got " << field(source, "B"));
+  CHECK(std::abs(field(source, "2HB") - 0.2) < 0.01, "2HB of cotton within 5 %, got " << field(source, "2HB"));
+  CHECK(field(source, "SimulationTime") == 1.0, "the specimen's time is the cycle's");
+  source->UpdateTimeStep(0.5);
+  table = vtkTable::SafeDownCast(source->GetOutputDataObject(1));
+  CHECK(table->GetNumberOfRows() == 201, "back in time, the loop is rebuilt to half a cycle");
+  CHECK(std::abs(field(source, "Deformation")) < 1e-12, "half way the specimen is flat again");
+
+  // Shear with wool: G and 2HG back; the model has one width, so 2HG5 = 2HG.
+  source->SetScene(vtkClothSimulation::SCENE_KES_SHEAR);
+  source->SetMaterial(vtkClothSimulation::MATERIAL_WOOL);
+  source->UpdateTimeStep(1.0);
+  CHECK(std::abs(field(source, "G") - 0.6) < 0.03, "G of wool within 5 %, got " << field(source, "G"));
+  CHECK(std::abs(field(source, "2HG") - 0.5) < 0.025, "2HG of wool within 5 %, got " << field(source, "2HG"));
+  CHECK(std::abs(field(source, "2HG5") - field(source, "2HG")) < 0.01, "one shear width");
+
+  // Too few particles along the bent yarns: named, empty output.
+  auto bad = vtkSmartPointer<vtkClothSimulation>::New();
+  ErrorLog log(bad);
+  bad->SetScene(vtkClothSimulation::SCENE_KES_BENDING_WARP);
+  bad->SetResolution(5, 2);
+  bad->UpdateTimeStep(0.1);
+  CHECK(log.contains("Resolution: the KES bending specimen needs at least 3 particles along the warp"),
+    "a too small specimen is named");
+  CHECK(bad->GetOutput()->GetNumberOfPoints() == 0, "and gives an empty output");
+
+  // The dynamic scenes leave port 1 empty.
+  auto hanging = smallSource();
+  hanging->UpdateTimeStep(0.1);
+  table = vtkTable::SafeDownCast(hanging->GetOutputDataObject(1));
+  CHECK(table && table->GetNumberOfRows() == 0, "no loop for the hanging cloth");
+}
+
 int TestClothSimulationPipeline(int, char*[])
 {
   testTimeSteps();
@@ -371,6 +438,7 @@ int TestClothSimulationPipeline(int, char*[])
   testCantileverScene();
   testMaterialFile();
   testWaveScene();
+  testKesScenes();
   testBadInput();
   std::cout << (failures == 0 ? "all checks passed" : "checks failed: ") << (failures ? std::to_string(failures) : "") << "\n";
   return failures == 0 ? 0 : 1;

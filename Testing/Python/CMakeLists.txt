@@ -1,7 +1,7 @@
 # pvpython tests: the plugin as a ParaView user scripts it. Run under xvfb-run -a
 # (the play test renders).
 find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
-foreach (test IN ITEMS TestClothPlay TestClothBadInput)
+foreach (test IN ITEMS TestClothPlay TestClothBadInput TestClothKesLoop)
   add_test(NAME Python.${test}
     COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py" "${CLOTH_PLUGIN_LIBRARY}")
@@ -60,6 +60,13 @@ set_tests_properties(Apps.ClothsimCantilever PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME Apps.ClothsimCantileverNeedsRigidity COMMAND clothsim --scene cantilever)
 set_tests_properties(Apps.ClothsimCantileverNeedsRigidity PROPERTIES PASS_REGULAR_EXPRESSION
   "kBending \\(weft\\) must be > 0")
+
+# The virtual KES shear test of cotton (G = 1.5 gf/cm/deg, 2HG = 2 gf/cm): the
+# reading within 5 % (1.425-1.575 and 1.9-2.1).
+add_test(NAME Apps.ClothsimKesShear
+  COMMAND clothsim --scene kes-shear --preset cotton --resolution 6 5 --no-output --quiet)
+set_tests_properties(Apps.ClothsimKesShear PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"G_gf_per_cm_deg\": 1\\.(4[3-9]|5[0-7])[0-9]*, \"2HG_gf_per_cm\": (1\\.9|2\\.0|2,|2\\.10*,)")
 
 # Fitting a KES loop: the shipped synthetic cotton loop gives the paper's lines back.
 add_test(NAME Apps.ClothsimFitLoop
