@@ -332,6 +332,10 @@
       <Hints>
         <!-- Sources > Cloth > Cloth Simulation (and Sources > Alphabetical). -->
         <ShowInMenu category="Cloth" />
+        <!-- The KES Loop table is shown on demand (a Line Chart View), not on
+             every Apply: for the dynamic scenes it is empty. -->
+        <View type="None" port="1" />
+        <PipelineIcon name="XYChartView" port="1" />
       </Hints>
 
       <PropertyGroup label="Cloth">
