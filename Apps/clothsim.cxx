@@ -548,15 +548,15 @@ std::string reportKesTest(const Options& options, vtkClothSimulation* source, vt
   std::ostringstream json;
   if (options.write && table && table->GetNumberOfColumns() == 3)
   {
-    const double xScale = bending ? cloth::kes::curvature(1.0) : cloth::kes::degree;
-    const double yScale = bending ? cloth::kes::bendingMoment(1.0) : cloth::kes::forcePerLength(1.0);
+    const cloth::KesLoopColumns columns = cloth::kesLoopColumns(bending);
     std::vector<cloth::KesLoopPoint> loop;
     vtkDataArray* x = vtkDataArray::SafeDownCast(table->GetColumn(0));
     vtkDataArray* y = vtkDataArray::SafeDownCast(table->GetColumn(1));
     vtkStringArray* branch = vtkStringArray::SafeDownCast(table->GetColumn(2));
     for (vtkIdType k = 0; k < table->GetNumberOfRows(); ++k)
     {
-      loop.push_back({ x->GetTuple1(k) * xScale, y->GetTuple1(k) * yScale, branch->GetValue(k) == "loading" });
+      loop.push_back({ x->GetTuple1(k) * columns.deformationUnit, y->GetTuple1(k) * columns.responseUnit,
+        branch->GetValue(k) == "loading" });
     }
     std::string path = options.output;
     if (path.size() > 4 && path.compare(path.size() - 4, 4, ".pvd") == 0)

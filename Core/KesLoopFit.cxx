@@ -190,6 +190,15 @@ KesLoopFit fitKesLoop(const std::string& path)
   return fit;
 }
 
+KesLoopColumns kesLoopColumns(bool bending)
+{
+  if (bending)
+  {
+    return { "curvature [1/cm]", "moment [gf*cm/cm]", kes::curvature(1.0), kes::bendingMoment(1.0) };
+  }
+  return { "angle [deg]", "force [gf/cm]", kes::degree, kes::forcePerLength(1.0) };
+}
+
 void writeKesLoop(std::ostream& out, const std::vector<KesLoopPoint>& loop, bool bending, const std::string& comment)
 {
   if (!comment.empty())
@@ -201,15 +210,14 @@ void writeKesLoop(std::ostream& out, const std::vector<KesLoopPoint>& loop, bool
       out << "# " << line << "\n";
     }
   }
-  const double xScale = bending ? kes::curvature(1.0) : kes::degree;
-  const double yScale = bending ? kes::bendingMoment(1.0) : kes::forcePerLength(1.0);
-  out << (bending ? "curvature [1/cm], moment [gf*cm/cm], branch\n" : "angle [deg], force [gf/cm], branch\n");
+  const KesLoopColumns columns = kesLoopColumns(bending);
+  out << columns.deformation << ", " << columns.response << ", branch\n";
   const std::streamsize precision = out.precision(10);
   for (const KesLoopPoint& p : loop)
   {
     // + 0.0 turns a -0 into 0.
-    out << p.deformation / xScale + 0.0 << ", " << p.response / yScale + 0.0 << ", " << (p.loading ? "loading" : "unloading")
-        << "\n";
+    out << p.deformation / columns.deformationUnit + 0.0 << ", " << p.response / columns.responseUnit + 0.0 << ", "
+        << (p.loading ? "loading" : "unloading") << "\n";
   }
   out.precision(precision);
 }

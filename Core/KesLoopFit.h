@@ -48,6 +48,18 @@ struct KesLoopFit
 /// line for a malformed, empty or non-monotone file or an unknown unit.
 KesLoopFit fitKesLoop(const std::string& path);
 
+/// The columns of a loop in KES units, as the CSV header names them, with the
+/// size of each unit in SI (curvature [1/cm] and moment [gf*cm/cm], or angle
+/// [deg] and force [gf/cm]): what a loop table or file written here contains.
+struct KesLoopColumns
+{
+  const char* deformation;
+  const char* response;
+  double deformationUnit; // 1/m per 1/cm, or rad per degree
+  double responseUnit;    // N per gf*cm/cm, or N/m per gf/cm
+};
+KesLoopColumns kesLoopColumns(bool bending);
+
 /// Writes a loop in this format, in KES units (curvature [1/cm], moment
 /// [gf*cm/cm], or angle [deg], force [gf/cm]), after a '#' comment line each of
 /// `comment` (may be empty); fitKesLoop reads it back.

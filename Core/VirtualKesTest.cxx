@@ -81,7 +81,7 @@ VirtualKesTest::VirtualKesTest(KesTestKind kind, int nx, int ny, const ModelPara
       Area = (nx - 1) * sigma * (ny - 1) * sigma;
       break;
   }
-  place(State, 0.0);
+  place(State.x, State.y, State.z, 0.0);
   advanceHysteresisAndComputeForces(State, Model, 0.0, Forces, true);
   sample(0.0);
 }
@@ -100,9 +100,9 @@ double VirtualKesTest::deformationAt(double fraction) const
   return (4.0 * fraction - 4.0) * max;
 }
 
-void VirtualKesTest::place(ClothState& s, double q) const
+void VirtualKesTest::place(std::vector<double>& x, std::vector<double>& y, std::vector<double>& z, double q) const
 {
-  const ClothGrid& g = s.grid;
+  const ClothGrid& g = State.grid;
   const double sigma = g.spacing;
   const double cj = 0.5 * (g.nx - 1), ci = 0.5 * (g.ny - 1); // centred specimen
   // Chord sigma on a circle of curvature q turns by 2 asin(sigma q / 2): the
@@ -124,15 +124,15 @@ void VirtualKesTest::place(ClothState& s, double q) const
           const double across = Kind == KesTestKind::BendingWeft ? b : a;
           const double u = straight ? along * sigma : std::sin(along * turn) / q;
           const double lift = straight ? 0.0 : (1.0 - std::cos(along * turn)) / q;
-          s.x[p] = Kind == KesTestKind::BendingWeft ? u : across;
-          s.z[p] = Kind == KesTestKind::BendingWeft ? across : u;
-          s.y[p] = lift;
+          x[p] = Kind == KesTestKind::BendingWeft ? u : across;
+          z[p] = Kind == KesTestKind::BendingWeft ? across : u;
+          y[p] = lift;
           break;
         }
         case KesTestKind::Shear:
-          s.x[p] = a + b * std::sin(q);
-          s.y[p] = 0.0;
-          s.z[p] = b * std::cos(q);
+          x[p] = a + b * std::sin(q);
+          y[p] = 0.0;
+          z[p] = b * std::cos(q);
           break;
       }
     }
@@ -142,18 +142,19 @@ void VirtualKesTest::place(ClothState& s, double q) const
 void VirtualKesTest::sample(double fraction)
 {
   const double q = deformationAt(fraction);
-  place(State, q);
+  place(State.x, State.y, State.z, q);
   Summary = advanceHysteresisAndComputeForces(State, Model, 0.0, Forces, false);
-  // dx/dq of the imposed shape by central differences (the shape is smooth in q).
+  // dx/dq of the imposed shape by central differences (the shape is smooth in q);
+  // only positions are needed there, not a whole state.
   const double h = 1e-6 * maxDeformation(Kind);
-  ClothState ahead = State, behind = State;
-  place(ahead, q + h);
-  place(behind, q - h);
+  const std::size_t n = State.size();
+  std::vector<double> ax(n), ay(n), az(n), bx(n), by(n), bz(n);
+  place(ax, ay, az, q + h);
+  place(bx, by, bz, q - h);
   double work = 0.0;
-  for (std::size_t p = 0; p < State.size(); ++p)
+  for (std::size_t p = 0; p < n; ++p)
   {
-    work += Forces.fx[p] * (ahead.x[p] - behind.x[p]) + Forces.fy[p] * (ahead.y[p] - behind.y[p]) +
-      Forces.fz[p] * (ahead.z[p] - behind.z[p]);
+    work += Forces.fx[p] * (ax[p] - bx[p]) + Forces.fy[p] * (ay[p] - by[p]) + Forces.fz[p] * (az[p] - bz[p]);
   }
   const bool loading = fraction <= 0.25 || fraction > 0.75;
   Loop.push_back({ q, -work / (2.0 * h) / Area, loading });

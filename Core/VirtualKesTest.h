@@ -89,7 +89,8 @@ public:
   static constexpr int SamplesPerQuarter = 100;
 
 private:
-  void place(ClothState& s, double q) const;
+  /// Positions of the specimen at deformation q (1/m or rad) into x, y, z.
+  void place(std::vector<double>& x, std::vector<double>& y, std::vector<double>& z, double q) const;
   void sample(double fraction);
 
   KesTestKind Kind;

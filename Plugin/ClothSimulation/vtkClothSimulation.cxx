@@ -6,8 +6,8 @@
 
 #include "CantileverScene.h"
 #include "KesLoopFit.h"
-#include "Parameterization.h"
 #include "KesUnits.h"
+#include "Parameterization.h"
 #include "Simulation.h"
 #include "VirtualKesTest.h"
 #include "WaveScene.h"
@@ -42,7 +42,18 @@ struct vtkClothSimulation::vtkInternals
   std::unique_ptr<cloth::Simulation> Simulation;
   std::unique_ptr<cloth::VirtualKesTest> KesTest; // the KES scenes instead
   std::optional<cloth::KesLoopFit> LoopFit; // a .csv MaterialFile's fit
-  vtkTimeStamp BuildTime; // when Simulation was built from the properties
+  vtkTimeStamp BuildTime; // when Simulation or KesTest was built from the properties
+
+  /// After a successful rebuild: the loop fit it used (points > 0), and when.
+  void Rebuilt(const cloth::KesLoopFit& fit)
+  {
+    this->LoopFit.reset();
+    if (fit.points > 0)
+    {
+      this->LoopFit = fit;
+    }
+    this->BuildTime.Modified();
+  }
 };
 
 vtkStandardNewMacro(vtkClothSimulation);
@@ -194,13 +205,12 @@ void fillOutput(const cloth::ClothState& s, const cloth::ForceField& f, const cl
 void fillKesOutput(const cloth::VirtualKesTest& test, vtkPolyData* output, vtkTable* table)
 {
   const bool bending = test.kind() != cloth::KesTestKind::Shear;
-  const double xScale = bending ? cloth::kes::curvature(1.0) : cloth::kes::degree;
-  const double yScale = bending ? cloth::kes::bendingMoment(1.0) : cloth::kes::forcePerLength(1.0);
+  const cloth::KesLoopColumns columns = cloth::kesLoopColumns(bending);
   const auto& loop = test.loop();
   const vtkIdType n = static_cast<vtkIdType>(loop.size());
   vtkNew<vtkDoubleArray> x, y;
-  x->SetName(bending ? "curvature [1/cm]" : "angle [deg]");
-  y->SetName(bending ? "moment [gf*cm/cm]" : "force [gf/cm]");
+  x->SetName(columns.deformation);
+  y->SetName(columns.response);
   vtkNew<vtkStringArray> branch;
   branch->SetName("branch");
   x->SetNumberOfTuples(n);
@@ -208,8 +218,8 @@ void fillKesOutput(const cloth::VirtualKesTest& test, vtkPolyData* output, vtkTa
   branch->SetNumberOfValues(n);
   for (vtkIdType k = 0; k < n; ++k)
   {
-    x->SetValue(k, loop[k].deformation / xScale);
-    y->SetValue(k, loop[k].response / yScale);
+    x->SetValue(k, loop[k].deformation / columns.deformationUnit);
+    y->SetValue(k, loop[k].response / columns.responseUnit);
     branch->SetValue(k, loop[k].loading ? "loading" : "unloading");
   }
   table->AddColumn(x);
@@ -218,7 +228,7 @@ void fillKesOutput(const cloth::VirtualKesTest& test, vtkPolyData* output, vtkTa
 
   const cloth::KesReading r = cloth::readKesLoop(loop, test.kind());
   vtkFieldData* fd = output->GetFieldData();
-  addScalar(fd, "Deformation", test.deformationAt(test.fraction()) / xScale);
+  addScalar(fd, "Deformation", test.deformationAt(test.fraction()) / columns.deformationUnit);
   if (bending)
   {
     addScalar(fd, "B", r.rigidity / cloth::kes::bendingRigidity(1.0));
@@ -404,12 +414,7 @@ int vtkClothSimulation::RequestData(
       auto rebuilt = std::make_unique<cloth::Simulation>(scene, model, control);
       internals.Simulation = std::move(rebuilt);
       internals.KesTest.reset();
-      internals.LoopFit.reset();
-      if (fit.points > 0)
-      {
-        internals.LoopFit = fit;
-      }
-      internals.BuildTime.Modified();
+      internals.Rebuilt(fit);
     }
     catch (const std::exception& e)
     {
@@ -468,12 +473,7 @@ bool vtkClothSimulation::RunKesTest(double time, vtkPolyData* output, vtkTable* 
         cloth::kesTestKind(scene.kind), scene.nx, scene.ny, model);
       internals.KesTest = std::move(rebuilt);
       internals.Simulation.reset();
-      internals.BuildTime.Modified();
-      internals.LoopFit.reset();
-      if (fit.points > 0)
-      {
-        internals.LoopFit = fit;
-      }
+      internals.Rebuilt(fit);
     }
     internals.KesTest->advanceTo(fraction);
   }

@@ -57,12 +57,15 @@ ModelParameters modelParameters(vtkClothSimulation* source, KesLoopFit* loopFit)
 
   const std::string file = source->GetMaterialFile() ? source->GetMaterialFile() : "";
   const bool loop = isLoopFile(file);
-  if (source->GetMaterial() != vtkClothSimulation::MATERIAL_CUSTOM && (file.empty() || loop))
+  // A .kes file replaces the whole fabric; otherwise the preset or k and d give
+  // it, and a loop file then replaces one of its loops.
+  const bool wholeFabricFromFile = !file.empty() && !loop;
+  if (!wholeFabricFromFile && source->GetMaterial() != vtkClothSimulation::MATERIAL_CUSTOM)
   {
     // Throws, naming the property, for a value outside the menu.
     applyMaterial(materialPreset(static_cast<MaterialPreset>(source->GetMaterial())), model);
   }
-  else if (file.empty() || loop)
+  else if (!wholeFabricFromFile)
   {
     Parameterization fabric;
     std::copy_n(source->GetBendingK(), 2, fabric.bendingK);
@@ -83,7 +86,7 @@ ModelParameters modelParameters(vtkClothSimulation* source, KesLoopFit* loopFit)
         *loopFit = fit;
       }
     }
-    else if (!file.empty())
+    else if (wholeFabricFromFile)
     {
       applyMaterial(readMaterialFile(file), model);
     }
