@@ -36,6 +36,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace
@@ -83,8 +84,16 @@ and report the KES reading (B and 2HB, or G, 2HG and 2HG5, KES units).
   --pinning NAME            none | corners | edge (default corners)
   --duration S              simulated time, s (default 2)
   --output-interval S       time between written frames, s (default 0.04)
-  --integrator NAME         explicit-euler (default; the only one so far)
-  --cfl C                   Courant number in (0, 1] (default 0.5)
+  --integrator NAME         explicit-euler (default) | semi-implicit-euler |
+                            leapfrog | rk4 (section 3.5; see README, "Integrators")
+  --solver NAME             semi-implicit step's linear solver: cg (default,
+                            conjugate gradients) | gauss-seidel
+  --solver-tolerance R      relative residual of that solve (default 1e-6)
+  --solver-max-iterations N CG iterations or Gauss-Seidel sweeps (default 500)
+  --max-strain-change E     semi-implicit step: largest strain change per step
+                            (default 0.01)
+  --cfl C                   Courant number in (0, 1] (default 0.5; explicit
+                            methods)
   --min-dt S, --max-dt S    time step bounds, s (default 1e-8, 1e-3)
   --threads N               OpenMP threads (default: all cores)
   --output FILE.pvd         where to write (default results/<scene>.pvd)
@@ -135,6 +144,23 @@ int parseInteger(const std::string& option, const std::string& text)
     throw UsageError(option + " expects an integer, got '" + text + "'");
   }
   return static_cast<int>(value);
+}
+
+/// The value of `name` among the (name, value) choices of an option; a usage
+/// error listing the choices otherwise.
+template <std::size_t N>
+int namedChoice(const std::string& option, const std::string& name, const std::pair<const char*, int> (&choices)[N])
+{
+  std::string available;
+  for (const auto& choice : choices)
+  {
+    if (name == choice.first)
+    {
+      return choice.second;
+    }
+    available += (available.empty() ? "" : ", ") + std::string(choice.first);
+  }
+  throw UsageError("unknown " + option.substr(2) + " '" + name + "' (available: " + available + ")");
 }
 
 struct Options
@@ -325,11 +351,28 @@ Options parse(int argc, char* argv[], vtkClothSimulation* source)
     else if (a == "--integrator")
     {
       const std::string& name = value(a);
-      if (name != "explicit-euler")
-      {
-        throw UsageError("unknown integrator '" + name + "' (available: explicit-euler)");
-      }
-      source->SetIntegrator(vtkClothSimulation::EXPLICIT_EULER);
+      const std::pair<const char*, int> integrators[] = { { "explicit-euler", vtkClothSimulation::EXPLICIT_EULER },
+        { "semi-implicit-euler", vtkClothSimulation::SEMI_IMPLICIT_EULER },
+        { "leapfrog", vtkClothSimulation::LEAPFROG }, { "rk4", vtkClothSimulation::RUNGE_KUTTA_4 } };
+      source->SetIntegrator(namedChoice(a, name, integrators));
+    }
+    else if (a == "--solver")
+    {
+      const std::pair<const char*, int> solvers[] = { { "cg", vtkClothSimulation::CONJUGATE_GRADIENT },
+        { "gauss-seidel", vtkClothSimulation::GAUSS_SEIDEL } };
+      source->SetLinearSolver(namedChoice(a, value(a), solvers));
+    }
+    else if (a == "--solver-tolerance")
+    {
+      source->SetSolverTolerance(parseNumber(a, value(a)));
+    }
+    else if (a == "--solver-max-iterations")
+    {
+      source->SetSolverMaxIterations(parseInteger(a, value(a)));
+    }
+    else if (a == "--max-strain-change")
+    {
+      source->SetMaxStrainChange(parseNumber(a, value(a)));
     }
     else if (a == "--cfl")
     {

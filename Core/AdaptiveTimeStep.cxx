@@ -8,8 +8,13 @@
 namespace cloth
 {
 
+double explicitStabilityLimit(Integrator integrator)
+{
+  return integrator == Integrator::RungeKutta4 ? 2.78 : 2.0;
+}
+
 double stableTimeStep(const ForceSummary& summary, double spacing, const StepControl& control,
-  double previousStep)
+  double previousStep, double stabilityLimit)
 {
   double h = control.maxStep;
   if (previousStep > 0.0)
@@ -22,12 +27,12 @@ double stableTimeStep(const ForceSummary& summary, double spacing, const StepCon
   }
   if (summary.omegaSquaredMax > 0.0)
   {
-    h = std::min(h, 2.0 * control.cfl / std::sqrt(summary.omegaSquaredMax));
+    h = std::min(h, stabilityLimit * control.cfl / std::sqrt(summary.omegaSquaredMax));
   }
   if (summary.dampingRateMax > 0.0)
   {
-    // An explicit damping step is stable for h * rate < 2.
-    h = std::min(h, 2.0 * control.cfl / summary.dampingRateMax);
+    // An explicit damping step is stable for h * rate below the same limit.
+    h = std::min(h, stabilityLimit * control.cfl / summary.dampingRateMax);
   }
   return h;
 }

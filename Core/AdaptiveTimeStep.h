@@ -8,6 +8,9 @@
 //   damping:   h * gamma_max <= 2 CFL, gamma_max the largest rate |dF/dv| / m
 //              of air drag plus viscous damping, the stability limit of an
 //              explicit damping step.
+// The factor 2 is the symplectic Euler's; the other explicit methods have their
+// own (explicitStabilityLimit). The semi-implicit step has no stability bound
+// and adapts differently (Simulation.cxx).
 // The step never exceeds MaxTimeStep, grows by at most maxGrowth per step, and
 // is then shortened so that an integer number of equal steps lands exactly on
 // the next output time.
@@ -19,10 +22,16 @@
 namespace cloth
 {
 
-/// The largest step the current configuration allows (s); may fall below
-/// control.minStep, which the caller reports as an error.
+/// Stability limit of h omega (and h gamma) of the explicit methods: 2 for the
+/// symplectic Euler and leapfrog steps, 2.78 for RK4 (its real-axis limit, a
+/// little below its 2.83 on the imaginary axis).
+double explicitStabilityLimit(Integrator integrator);
+
+/// The largest step the current configuration allows (s) for an explicit
+/// method whose stability limit is `stabilityLimit` (the 2 above stands for it);
+/// may fall below control.minStep, which the caller reports as an error.
 double stableTimeStep(const ForceSummary& summary, double spacing, const StepControl& control,
-  double previousStep);
+  double previousStep, double stabilityLimit = 2.0);
 
 /// The step to take (s) given the stable step and the time left to the next
 /// output (s): remaining / n with n the fewest equal steps no longer than

@@ -19,12 +19,17 @@ add_library(ClothCore
   ClothState.cxx
   ExplicitEuler.cxx
   ForceAssembly.cxx
+  ForceJacobian.cxx
   HangingScene.cxx
   HysteresisState.cxx
   KesLoopFit.cxx
+  Leapfrog.cxx
+  LinearSolve.cxx
   Material.cxx
   MaterialPresets.cxx
   Parameterization.cxx
+  RungeKutta4.cxx
+  SemiImplicitEuler.cxx
   "${CMAKE_CURRENT_BINARY_DIR}/MaterialPresetText.cxx"
   Simulation.cxx
   SimulationParameters.cxx

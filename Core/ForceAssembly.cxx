@@ -89,7 +89,7 @@ ForceSummary assemble(const ClothState& s, const ModelParameters& model, double 
   const int nx = g.nx;
   const int ny = g.ny;
   const double sigma = g.spacing;
-  if (out.fx.size() != s.size() || out.segments.size() != s.size())
+  if (out.fx.size() != s.size() || out.segments.size() != s.size() || out.sheetNormal.size() != s.size())
   {
     out.resize(s.size());
   }
@@ -131,6 +131,7 @@ ForceSummary assemble(const ClothState& s, const ModelParameters& model, double 
   double* shearAngleOut = out.shearAngle.data();
   double* weftCurvatureOut = out.weftCurvature.data();
   double* warpCurvatureOut = out.warpCurvature.data();
+  Vec3* sheetNormalOut = out.sheetNormal.data();
   const std::size_t row = static_cast<std::size_t>(nx);
 
   // Per-row partial sums, added in row order afterwards: the energies come out
@@ -254,6 +255,10 @@ ForceSummary assemble(const ClothState& s, const ModelParameters& model, double 
           }
           const double length = norm(normal);
           normal = length > 1e-12 ? (1.0 / length) * normal : Vec3{};
+        }
+        if (needsNormal)
+        {
+          sheetNormalOut[p] = normal;
         }
         // One hinge (ends a and b around p): its elastic part and its loop, both
         // on the same arms; forces into slots, stiffness into omegaSlot. A weft

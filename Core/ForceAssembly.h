@@ -60,6 +60,10 @@ struct ForceField
   // per particle: curvature K = 2 cos(theta/2) / sigma of its weft and warp
   // hinges, 1/m (0 at the ends of a yarn, and when that rigidity is 0)
   std::vector<double> weftCurvature, warpCurvature;
+  // per particle: the sheet normal the bending hysteresis used at its hinges
+  // (unit, or zero where undefined); written only while the model has bending
+  // hysteresis, and read by the Jacobian (ForceJacobian.h)
+  std::vector<Vec3> sheetNormal;
   std::vector<SegmentTerms> segments;   // workspace of the assembly
   std::vector<double> inverseMass;      // workspace: 1 / m per particle, 1/kg
   std::vector<double> rootInverseMass;  // workspace: 1 / sqrt(m)
@@ -78,6 +82,7 @@ struct ForceField
     shearAngle.assign(n, 0.0);
     weftCurvature.assign(n, 0.0);
     warpCurvature.assign(n, 0.0);
+    sheetNormal.assign(n, Vec3{});
   }
 };
 

@@ -1,8 +1,10 @@
-// Main loop of section 4 with the explicit adaptive step, roll-back on failure.
+// Main loop of section 4 with the adaptive step of each integrator, roll-back on
+// failure.
 #include "Simulation.h"
 
 #include "AdaptiveTimeStep.h"
 #include "ExplicitEuler.h"
+#include "ForceJacobian.h"
 #include "CantileverScene.h"
 #include "HangingScene.h"
 #include "WaveScene.h"
@@ -17,6 +19,33 @@ namespace cloth
 
 namespace
 {
+/// The largest |strain now - strain at the forces' evaluation| over all
+/// segments: how far one step moved the stiff stretch wells.
+double largestStrainChange(const ClothState& s, const ForceField& before)
+{
+  const ClothGrid& g = s.grid;
+  const long long n = static_cast<long long>(s.size());
+  const std::size_t row = static_cast<std::size_t>(g.nx);
+  double largest = 0.0;
+#pragma omp parallel for reduction(max : largest) schedule(static)
+  for (long long q = 0; q < n; ++q)
+  {
+    const std::size_t p = static_cast<std::size_t>(q);
+    const bool ends[2] = { (p % row) + 1 < row, p + row < s.size() };
+    const std::size_t to[2] = { p + 1, p + row };
+    for (int k = 0; k < 2; ++k)
+    {
+      if (ends[k])
+      {
+        const double dx = s.x[to[k]] - s.x[p], dy = s.y[to[k]] - s.y[p], dz = s.z[to[k]] - s.z[p];
+        const double strain = (std::sqrt(dx * dx + dy * dy + dz * dz) - g.spacing) / g.spacing;
+        largest = std::max(largest, std::abs(strain - before.segments[p].strain[k]));
+      }
+    }
+  }
+  return largest;
+}
+
 ClothState makeScene(const SceneParameters& scene, const ModelParameters& model)
 {
   switch (scene.kind)
@@ -87,29 +116,137 @@ void Simulation::checkHealthy(const char* when) const
 
 double Simulation::step(double target)
 {
+  const double h = Control.integrator == Integrator::SemiImplicitEuler ? semiImplicitStep(target) : explicitStep(target);
+  State.lastTimeStep = h;
+  ++State.stepCount;
+  return h;
+}
+
+double Simulation::explicitStep(double target)
+{
   // Forces at x0, v0 are already evaluated (constructor, or the previous step),
   // so the step size comes from this configuration.
-  const double stable = stableTimeStep(Summary, State.grid.spacing, Control, State.lastTimeStep);
+  const double stable = stableTimeStep(
+    Summary, State.grid.spacing, Control, State.lastTimeStep, explicitStabilityLimit(Control.integrator));
   if (stable < Control.minStep)
   {
     std::ostringstream msg;
     msg << "the stable time step " << stable << " s fell below MinTimeStep " << Control.minStep
-        << " s at t = " << State.time
-        << " s: the cloth is too stiff for the explicit step here (largest strain "
-        << Summary.strainMax << "). Lower C0 or MinTimeStep";
+        << " s at t = " << State.time << " s: the cloth is too stiff for the explicit "
+        << integratorName(Control.integrator) << " step here (largest strain " << Summary.strainMax
+        << "). Lower C0 or MinTimeStep, or use the Semi-Implicit Euler integrator";
     throw SimulationError(msg.str());
   }
   const double remaining = target - State.time;
   const double h = landingTimeStep(stable, remaining, Control);
+  const double next = std::min(Control.maxStep, Control.maxGrowth * h);
 
-  explicitEulerStep(State, Forces, h);
-  State.time = (h >= remaining) ? target : State.time + h;
-  State.lastTimeStep = h;
-  ++State.stepCount;
-
-  evaluateForces(std::min(Control.maxStep, Control.maxGrowth * h), false);
+  switch (Control.integrator)
+  {
+    case Integrator::Leapfrog:
+      leapfrogDrift(State, Forces, h, Verlet);
+      State.time = (h >= remaining) ? target : State.time + h;
+      evaluateForces(next, false);
+      leapfrogKick(State, Forces, h, Verlet);
+      updateKinematics();
+      break;
+    case Integrator::RungeKutta4:
+      rungeKutta4Step(State, Forces, Model, h, Stages);
+      State.time = (h >= remaining) ? target : State.time + h;
+      evaluateForces(next, false);
+      break;
+    default:
+      explicitEulerStep(State, Forces, h);
+      State.time = (h >= remaining) ? target : State.time + h;
+      evaluateForces(next, false);
+      break;
+  }
   checkHealthy("during the step");
   return h;
+}
+
+double Simulation::semiImplicitStep(double target)
+{
+  const double remaining = target - State.time;
+  double proposal = ProposedStep > 0.0 ? std::min(ProposedStep, Control.maxStep) : Control.maxStep;
+  assembleForceJacobian(State, Model, Forces, JacobianForm::Definite, Implicit.jacobian);
+  const std::vector<double> x0 = State.x, y0 = State.y, z0 = State.z;
+  const std::vector<double> vx0 = State.vx, vy0 = State.vy, vz0 = State.vz;
+
+  for (;;)
+  {
+    const double h = landingTimeStep(proposal, remaining, Control);
+    const SolveReport solve = solveVelocityChange(State, Forces, h, Control, Implicit);
+    double strainChange = 0.0;
+    if (solve.converged)
+    {
+      applyVelocityChange(State, Implicit.dv, h);
+      strainChange = largestStrainChange(State, Forces);
+      if (strainChange <= Control.maxStrainChange)
+      {
+        Solver.last = solve;
+        Implicit.lastDv = Implicit.dv;
+        Implicit.lastStep = h;
+        Solver.iterations += solve.iterations;
+        State.time = (h >= remaining) ? target : State.time + h;
+        // Grow when the step was easy: the solve well inside its cap and the
+        // strain well inside its bound.
+        const bool easy = 2 * solve.iterations <= Control.solverMaxIterations &&
+          2.0 * strainChange <= Control.maxStrainChange;
+        ProposedStep = std::min(Control.maxStep, easy ? Control.maxGrowth * h : h);
+        evaluateForces(ProposedStep, false);
+        checkHealthy("during the step");
+        return h;
+      }
+      State.x = x0;
+      State.y = y0;
+      State.z = z0;
+      State.vx = vx0;
+      State.vy = vy0;
+      State.vz = vz0;
+    }
+    ++Solver.rejectedSteps;
+    // Shorter: a quarter on a failed solve, in proportion to the strain bound
+    // (with a margin) otherwise.
+    const double shorter = solve.converged ? std::max(0.1, 0.8 * Control.maxStrainChange / strainChange) : 0.25;
+    proposal = shorter * h;
+    if (proposal < Control.minStep || h <= Control.minStep)
+    {
+      std::ostringstream msg;
+      msg << "the semi-implicit step fell below MinTimeStep " << Control.minStep << " s at t = " << State.time
+          << " s: ";
+      if (!solve.converged)
+      {
+        msg << "the " << linearSolverName(Control.solver) << " solve did not converge (relative residual "
+            << solve.residual << " after " << solve.iterations << " iterations, SolverTolerance "
+            << Control.solverTolerance << "). Raise SolverMaxIterations or SolverTolerance";
+      }
+      else
+      {
+        msg << "a step of " << h << " s changes a segment's strain by " << strainChange
+            << " (MaxStrainChange " << Control.maxStrainChange << "). Raise MaxStrainChange or lower C0";
+      }
+      throw SimulationError(msg.str());
+    }
+  }
+}
+
+void Simulation::updateKinematics()
+{
+  double kinetic = 0.0, speedMax = 0.0;
+  const std::size_t n = State.size();
+  for (std::size_t p = 0; p < n; ++p)
+  {
+    if (!State.pinned[p])
+    {
+      const double speedSquared = State.vx[p] * State.vx[p] + State.vy[p] * State.vy[p] + State.vz[p] * State.vz[p];
+      kinetic += 0.5 * State.mass[p] * speedSquared;
+      speedMax = std::max(speedMax, std::sqrt(speedSquared));
+    }
+  }
+  Summary.kineticEnergy = kinetic;
+  Summary.speedMax = speedMax;
+  Summary.finite = Summary.finite && std::isfinite(kinetic);
 }
 
 bool Simulation::advanceTo(double time, const ProgressCallback& progress)

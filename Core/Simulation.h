@@ -1,11 +1,16 @@
 // The simulation driver (section 4, main loop): forces -> velocities -> positions
 // -> new dt, repeated until a requested time, with the state kept between calls so
 // a front end advances incrementally. Front ends (the ParaView source, clothsim)
-// only set parameters, call advanceTo and read the state.
+// only set parameters, call advanceTo and read the state. The step is the one of
+// StepControl::integrator (section 3.5): explicit Euler, semi-implicit Euler,
+// leapfrog or RK4.
 #pragma once
 
 #include "ClothState.h"
 #include "ForceAssembly.h"
+#include "Leapfrog.h"
+#include "RungeKutta4.h"
+#include "SemiImplicitEuler.h"
 #include "SimulationParameters.h"
 
 #include <functional>
@@ -47,6 +52,15 @@ public:
   /// SimulationError without rolling back (advanceTo does the roll-back).
   double step(double target);
 
+  /// The semi-implicit step's bookkeeping (zero for the explicit methods).
+  struct SolverStatistics
+  {
+    SolveReport last;           // the linear solve of the last accepted step
+    long long iterations = 0;   // CG iterations or Gauss-Seidel sweeps, all steps
+    long long rejectedSteps = 0; // steps retried shorter (no convergence, strain change)
+  };
+  const SolverStatistics& solverStatistics() const { return Solver; }
+
   const ClothState& state() const { return State; }
   /// Forces, strains and the summary at the current state.
   const ForceField& forces() const { return Forces; }
@@ -63,12 +77,23 @@ private:
   /// (started at 0 with `start`).
   void evaluateForces(double predictionStep, bool start);
   void checkHealthy(const char* when) const;
+  /// Advances positions and velocities by an explicit method; returns h.
+  double explicitStep(double target);
+  /// The semi-implicit step with its own adaptation; returns h.
+  double semiImplicitStep(double target);
+  /// Kinetic energy and fastest speed in Summary from the current velocities.
+  void updateKinematics();
 
   ModelParameters Model;
   StepControl Control;
   ClothState State;
   ForceField Forces;
   ForceSummary Summary;
+  SolverStatistics Solver;
+  double ProposedStep = 0.0; // the semi-implicit step's next try, s (0: MaxTimeStep)
+  SemiImplicitWorkspace Implicit;
+  LeapfrogWorkspace Verlet;
+  RungeKutta4Workspace Stages;
 };
 
 } // namespace cloth

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 namespace cloth
 {
@@ -83,8 +84,53 @@ void validate(const ModelParameters& model)
   requireFinite("Wind", model.wind, "m/s");
 }
 
+const char* integratorName(Integrator integrator)
+{
+  switch (integrator)
+  {
+    case Integrator::ExplicitEuler:
+      return "Explicit Euler";
+    case Integrator::SemiImplicitEuler:
+      return "Semi-Implicit Euler";
+    case Integrator::Leapfrog:
+      return "Leapfrog";
+    case Integrator::RungeKutta4:
+      return "RK4";
+  }
+  return "unknown";
+}
+
+const char* linearSolverName(LinearSolver solver)
+{
+  return solver == LinearSolver::GaussSeidel ? "Gauss-Seidel" : "Conjugate Gradient";
+}
+
 void validate(const StepControl& control)
 {
+  const int integrator = static_cast<int>(control.integrator);
+  if (integrator < 0 || integrator > 3)
+  {
+    throw std::invalid_argument("Integrator must be 0 (Explicit Euler), 1 (Semi-Implicit Euler), "
+                                "2 (Leapfrog) or 3 (RK4), got " + std::to_string(integrator));
+  }
+  const int solver = static_cast<int>(control.solver);
+  if (solver < 0 || solver > 1)
+  {
+    throw std::invalid_argument("LinearSolver must be 0 (Conjugate Gradient) or 1 (Gauss-Seidel), got " +
+      std::to_string(solver));
+  }
+  requirePositive("SolverTolerance", control.solverTolerance);
+  if (control.solverTolerance >= 1.0)
+  {
+    throw std::invalid_argument("SolverTolerance must be below 1 (got " + describe(control.solverTolerance) +
+      "): it is the residual relative to the right-hand side");
+  }
+  if (control.solverMaxIterations < 1)
+  {
+    throw std::invalid_argument("SolverMaxIterations must be at least 1 (got " +
+      std::to_string(control.solverMaxIterations) + ")");
+  }
+  requirePositive("MaxStrainChange", control.maxStrainChange);
   requirePositive("CFL", control.cfl);
   if (control.cfl > 1.0)
   {

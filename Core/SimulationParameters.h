@@ -78,13 +78,41 @@ struct ModelParameters
   Vec3 wind{ 0.0, 0.0, 0.0 };    // Wind, velocity of the air, m/s
 };
 
+/// The time integrators of section 3.5 (Integrator property).
+enum class Integrator
+{
+  ExplicitEuler = 0,     // eq. 25, first order (ExplicitEuler.h)
+  SemiImplicitEuler = 1, // eq. 24, linearised backward Euler, first order (SemiImplicitEuler.h)
+  Leapfrog = 2,          // velocity Verlet, second order, symplectic (Leapfrog.h)
+  RungeKutta4 = 3        // classical Runge-Kutta, fourth order (RungeKutta4.h)
+};
+
+/// The solvers of the semi-implicit step's linear system (LinearSolver property).
+enum class LinearSolver
+{
+  ConjugateGradient = 0, // Eigen's CG with a Jacobi preconditioner
+  GaussSeidel = 1        // block Gauss-Seidel sweeps, as the paper suggests
+};
+
 struct StepControl
 {
-  double cfl = 0.5;              // CFL, Courant number in (0, 1]
+  Integrator integrator = Integrator::ExplicitEuler; // Integrator
+  double cfl = 0.5;              // CFL, Courant number in (0, 1] (explicit methods)
   double minStep = 1e-8;         // MinTimeStep, s
   double maxStep = 1e-3;         // MaxTimeStep, s
   double maxGrowth = 2.0;        // largest ratio between two consecutive adaptive steps
+  // Semi-implicit step only.
+  LinearSolver solver = LinearSolver::ConjugateGradient; // LinearSolver
+  double solverTolerance = 1e-6; // SolverTolerance, relative residual |b - A dv| / |b|
+  int solverMaxIterations = 500; // SolverMaxIterations, CG iterations or Gauss-Seidel sweeps
+  // MaxStrainChange: the largest change of any segment's strain one step may
+  // make; a step that goes further is retried shorter (dimensionless).
+  double maxStrainChange = 0.01;
 };
+
+/// The name of an integrator or solver as the GUI shows it ("Semi-Implicit Euler").
+const char* integratorName(Integrator integrator);
+const char* linearSolverName(LinearSolver solver);
 
 /// Each throws std::invalid_argument naming the offending property and its value.
 void validate(const SceneParameters& scene);

@@ -265,12 +265,78 @@
         number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Explicit Euler" />
+          <Entry value="1" text="Semi-Implicit Euler" />
+          <Entry value="2" text="Leapfrog" />
+          <Entry value="3" text="RK4" />
         </EnumerationDomain>
         <Documentation>
-          Time integrator. Explicit Euler is the paper's eq. 25: velocities from the
-          current forces, then positions from the new velocities (symplectic Euler).
+          Time integrator (section 3.5). Explicit Euler is the paper's eq. 25: velocities
+          from the current forces, then positions from the new velocities (first order;
+          its step is bounded by the stiffest vibration, see CFL). Semi-Implicit Euler is
+          the paper's eq. 24, the linearised backward Euler step: one linear solve per
+          step (Linear Solver), no stability bound, so stiff fabrics run at steps of up
+          to Max Time Step; it damps the motion slightly (first order). Leapfrog (velocity
+          Verlet) is second order and keeps the energy of an undamped cloth bounded; RK4
+          is fourth order at four force evaluations per step. The explicit methods share
+          the CFL bound.
         </Documentation>
       </IntVectorProperty>
+
+      <IntVectorProperty name="LinearSolver" label="Linear Solver" command="SetLinearSolver"
+        number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Conjugate Gradient" />
+          <Entry value="1" text="Gauss-Seidel" />
+        </EnumerationDomain>
+        <Documentation>
+          Solver of the semi-implicit step's linear system: conjugate gradients with a
+          Jacobi preconditioner (fast, multi-threaded), or block Gauss-Seidel sweeps as
+          the paper suggests (simple, single-threaded, slower on fine grids).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Integrator" value="1" />
+        </Hints>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="SolverTolerance" label="Solver Tolerance" command="SetSolverTolerance"
+        number_of_elements="1" default_values="1e-06">
+        <DoubleRangeDomain name="range" min="1e-14" max="0.1" />
+        <Documentation>
+          Semi-implicit step: the linear solve stops when the residual is this fraction
+          of the right-hand side (greater than 0, below 1). A step whose solve does not
+          get there within Solver Max Iterations is retried with a quarter of the step.
+          The field data SolverIterations and SolverResidual report the last solve.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Integrator" value="1" />
+        </Hints>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="SolverMaxIterations" label="Solver Max Iterations" command="SetSolverMaxIterations"
+        number_of_elements="1" default_values="500">
+        <IntRangeDomain name="range" min="1" max="100000" />
+        <Documentation>
+          Semi-implicit step: most CG iterations or Gauss-Seidel sweeps per solve (at
+          least 1).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Integrator" value="1" />
+        </Hints>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="MaxStrainChange" label="Max Strain Change" command="SetMaxStrainChange"
+        number_of_elements="1" default_values="0.01">
+        <DoubleRangeDomain name="range" min="0.0001" max="1" />
+        <Documentation>
+          Semi-implicit step: the largest change of any yarn segment's strain one step
+          may make (greater than 0; 0.01 = 1 %). A step that goes further is retried
+          shorter, and an easy step lets the next one grow: this is what sets the
+          semi-implicit step, since it has no stability bound.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Integrator" value="1" />
+        </Hints>
+      </DoubleVectorProperty>
 
       <DoubleVectorProperty name="Duration" command="SetDuration"
         number_of_elements="1" default_values="2">
@@ -293,9 +359,10 @@
         number_of_elements="1" default_values="0.5">
         <DoubleRangeDomain name="range" min="0.01" max="1" />
         <Documentation>
-          Courant number of the adaptive step, in (0, 1]: no particle moves more than
-          CFL x Spacing per step, and dt x omega_max stays below 2 CFL, omega_max being
-          the highest vibration frequency of the current configuration.
+          Courant number of the explicit methods' adaptive step, in (0, 1]: no particle
+          moves more than CFL x Spacing per step, and dt x omega_max stays below 2 CFL
+          (2.78 CFL for RK4), omega_max being the highest vibration frequency of the
+          current configuration. The semi-implicit step does not use it.
         </Documentation>
       </DoubleVectorProperty>
 
@@ -312,7 +379,9 @@
         number_of_elements="1" default_values="0.001">
         <DoubleRangeDomain name="range" min="1e-08" max="0.1" />
         <Documentation>
-          Largest allowed time step, in s (at least MinTimeStep).
+          Largest allowed time step, in s (at least MinTimeStep). The explicit methods
+          rarely reach it on a stiff fabric; the semi-implicit step does, so raise it
+          (e.g. to 0.01) to let that step take frame-sized steps.
         </Documentation>
       </DoubleVectorProperty>
 
@@ -365,6 +434,10 @@
       </PropertyGroup>
       <PropertyGroup label="Time">
         <Property name="Integrator" />
+        <Property name="LinearSolver" />
+        <Property name="SolverTolerance" />
+        <Property name="SolverMaxIterations" />
+        <Property name="MaxStrainChange" />
         <Property name="Duration" />
         <Property name="OutputInterval" />
         <Property name="CFL" />

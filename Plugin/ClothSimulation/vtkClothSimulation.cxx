@@ -199,6 +199,22 @@ void fillOutput(const cloth::ClothState& s, const cloth::ForceField& f, const cl
   }
 }
 
+/// The integrator in use and the semi-implicit step's linear solves (zeros for
+/// the explicit methods) as field data.
+void addIntegratorReport(const cloth::Simulation& sim, vtkFieldData* fd)
+{
+  vtkNew<vtkStringArray> integrator;
+  integrator->SetName("Integrator");
+  integrator->InsertNextValue(cloth::integratorName(sim.stepControl().integrator));
+  fd->AddArray(integrator);
+  // The semi-implicit step's linear solves (zero for the explicit methods).
+  const cloth::Simulation::SolverStatistics& solver = sim.solverStatistics();
+  addScalar(fd, "SolverIterations", solver.last.iterations);
+  addScalar(fd, "SolverResidual", solver.last.residual);
+  addScalar(fd, "SolverIterationsTotal", static_cast<double>(solver.iterations));
+  addScalar(fd, "RejectedSteps", static_cast<double>(solver.rejectedSteps));
+}
+
 /// The KES test's loop as a table in KES units (the columns of a loop CSV, so a
 /// table saved from ParaView can be read back as a MaterialFile), and its
 /// reading and imposed deformation as field data of the specimen.
@@ -265,6 +281,10 @@ vtkClothSimulation::vtkClothSimulation()
   , Wind{ 0.0, 0.0, 0.0 }
   , Pinning(PIN_TOP_CORNERS)
   , Integrator(EXPLICIT_EULER)
+  , LinearSolver(CONJUGATE_GRADIENT)
+  , SolverTolerance(1e-6)
+  , SolverMaxIterations(500)
+  , MaxStrainChange(0.01)
   , Duration(2.0)
   , OutputInterval(0.04)
   , CFL(0.5)
@@ -397,12 +417,6 @@ int vtkClothSimulation::RequestData(
   const bool stale = !internals.Simulation || this->GetMTime() > internals.BuildTime;
   if (stale || time < internals.Simulation->state().time)
   {
-    if (this->Integrator != EXPLICIT_EULER)
-    {
-      vtkErrorMacro(<< "Integrator " << this->Integrator
-                    << " is not available: 0 (Explicit Euler) is the only integrator so far");
-      return 0;
-    }
     try
     {
       // Built aside and swapped in only when valid: a bad value (or material
@@ -441,6 +455,7 @@ int vtkClothSimulation::RequestData(
   this->StepsComputed += sim.state().stepCount - stepsBefore;
 
   fillOutput(sim.state(), sim.forces(), sim.summary(), sim.model(), this->Scene, output);
+  addIntegratorReport(sim, output->GetFieldData());
   this->AddLoopFit(output);
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), sim.state().time);
   loop->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), sim.state().time);
@@ -518,6 +533,10 @@ void vtkClothSimulation::PrintSelf(ostream& os, vtkIndent indent)
      << " m/s\n";
   os << indent << "Pinning: " << this->Pinning << "\n";
   os << indent << "Integrator: " << this->Integrator << "\n";
+  os << indent << "LinearSolver: " << this->LinearSolver << "\n";
+  os << indent << "SolverTolerance: " << this->SolverTolerance << "\n";
+  os << indent << "SolverMaxIterations: " << this->SolverMaxIterations << "\n";
+  os << indent << "MaxStrainChange: " << this->MaxStrainChange << "\n";
   os << indent << "Duration: " << this->Duration << " s\n";
   os << indent << "OutputInterval: " << this->OutputInterval << " s\n";
   os << indent << "CFL: " << this->CFL << "\n";

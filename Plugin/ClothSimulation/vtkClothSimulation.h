@@ -68,10 +68,20 @@ public:
     MATERIAL_WOOL_POLYESTER = 3
   };
 
-  /// Integrator choices (values of the Integrator property).
+  /// Integrator choices (values of the Integrator property; cloth::Integrator).
   enum IntegratorType
   {
-    EXPLICIT_EULER = 0
+    EXPLICIT_EULER = 0,      // eq. 25, first order
+    SEMI_IMPLICIT_EULER = 1, // eq. 24, linearised backward Euler, first order
+    LEAPFROG = 2,            // velocity Verlet, second order
+    RUNGE_KUTTA_4 = 3        // classical RK4, fourth order
+  };
+
+  /// Linear solver choices of the semi-implicit step (LinearSolver property).
+  enum LinearSolverType
+  {
+    CONJUGATE_GRADIENT = 0,
+    GAUSS_SEIDEL = 1
   };
 
   ///@{
@@ -215,9 +225,24 @@ public:
   ///@}
 
   ///@{
-  /// Time integrator; EXPLICIT_EULER (the paper's eq. 25) is the only one so far.
+  /// Time integrator (IntegratorType). Default EXPLICIT_EULER (the paper's eq. 25).
   vtkSetMacro(Integrator, int);
   vtkGetMacro(Integrator, int);
+  ///@}
+
+  ///@{
+  /// Semi-implicit step only: the linear solver (LinearSolverType, default
+  /// CONJUGATE_GRADIENT), its relative residual tolerance (default 1e-6) and
+  /// iteration cap (default 500), and the largest change of a segment's strain
+  /// one step may make (default 0.01) before it is retried shorter.
+  vtkSetMacro(LinearSolver, int);
+  vtkGetMacro(LinearSolver, int);
+  vtkSetMacro(SolverTolerance, double);
+  vtkGetMacro(SolverTolerance, double);
+  vtkSetMacro(SolverMaxIterations, int);
+  vtkGetMacro(SolverMaxIterations, int);
+  vtkSetMacro(MaxStrainChange, double);
+  vtkGetMacro(MaxStrainChange, double);
   ///@}
 
   ///@{
@@ -283,6 +308,10 @@ protected:
   double Wind[3];
   int Pinning;
   int Integrator;
+  int LinearSolver;
+  double SolverTolerance;
+  int SolverMaxIterations;
+  double MaxStrainChange;
   double Duration;
   double OutputInterval;
   double CFL;

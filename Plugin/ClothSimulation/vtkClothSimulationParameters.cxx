@@ -104,6 +104,11 @@ ModelParameters modelParameters(vtkClothSimulation* source, KesLoopFit* loopFit)
 StepControl stepControl(vtkClothSimulation* source)
 {
   StepControl control;
+  control.integrator = static_cast<Integrator>(source->GetIntegrator());
+  control.solver = static_cast<LinearSolver>(source->GetLinearSolver());
+  control.solverTolerance = source->GetSolverTolerance();
+  control.solverMaxIterations = source->GetSolverMaxIterations();
+  control.maxStrainChange = source->GetMaxStrainChange();
   control.cfl = source->GetCFL();
   control.minStep = source->GetMinTimeStep();
   control.maxStep = source->GetMaxTimeStep();

@@ -9,7 +9,9 @@ add_executable(ClothCoreTests
   TestCantilever.cxx
   TestClothGrid.cxx
   TestForceAssembly.cxx
+  TestForceJacobian.cxx
   TestHangingCloth.cxx
+  TestIntegrators.cxx
   TestKesLoopFit.cxx
   TestMaterial.cxx
   TestParameterization.cxx

@@ -3,6 +3,7 @@
 // not step; every bad property value gives an error naming it and no crash.
 #include "vtkClothSimulation.h"
 
+#include "vtkAbstractArray.h"
 #include "vtkCallbackCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -159,6 +160,43 @@ void testOutput()
   CHECK(pinnedCount == 2, "two top corners pinned by default");
 }
 
+/// Switching the Integrator property rebuilds and re-runs the cloth with that
+/// method: the field data names it, the semi-implicit step reports its solves,
+/// and all four drape the same way.
+void testIntegrators()
+{
+  const char* names[] = { "Explicit Euler", "Semi-Implicit Euler", "Leapfrog", "RK4" };
+  auto source = smallSource();
+  source->SetMaterial(vtkClothSimulation::MATERIAL_COTTON);
+  std::vector<double> bottomZ;
+  std::vector<double> steps;
+  for (int integrator = 0; integrator < 4; ++integrator)
+  {
+    source->SetIntegrator(integrator);
+    source->SetMaxTimeStep(integrator == vtkClothSimulation::SEMI_IMPLICIT_EULER ? 0.01 : 0.001);
+    ErrorLog log(source);
+    source->UpdateTimeStep(0.3);
+    vtkAbstractArray* name = source->GetOutput()->GetFieldData()->GetAbstractArray("Integrator");
+    CHECK(name && name->GetVariantValue(0).ToString() == names[integrator],
+      "field data Integrator names " << names[integrator]);
+    CHECK(source->GetCachedTime() == 0.3, names[integrator] << " ran to t = 0.3 s");
+    bottomZ.push_back(source->GetOutput()->GetPoint(8)[2]); // middle of the free bottom edge
+    steps.push_back(field(source, "StepCount"));
+    const bool implicit = integrator == vtkClothSimulation::SEMI_IMPLICIT_EULER;
+    CHECK(implicit ? field(source, "SolverIterations") > 0 : field(source, "SolverIterations") == 0,
+      names[integrator] << ": SolverIterations " << field(source, "SolverIterations"));
+    CHECK(field(source, "SolverResidual") <= (implicit ? 1e-6 : 0.0),
+      names[integrator] << ": SolverResidual " << field(source, "SolverResidual"));
+  }
+  for (int integrator = 1; integrator < 4; ++integrator)
+  {
+    CHECK(std::abs(bottomZ[integrator] - bottomZ[0]) < 0.02,
+      names[integrator] << " bottom edge at z = " << bottomZ[integrator] << " m, explicit Euler at " << bottomZ[0]);
+  }
+  CHECK(steps[1] * 20 < steps[0], "the semi-implicit step takes 20x fewer steps (" << steps[1] << " vs " << steps[0] << ")");
+  CHECK(steps[3] < steps[0], "RK4's larger stability limit takes fewer steps than Euler");
+}
+
 void testBadInput()
 {
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -191,6 +229,11 @@ void testBadInput()
     { "MinTimeStep", [](vtkClothSimulation* s, double v) { s->SetMinTimeStep(v); }, false },
     { "MaxTimeStep", [](vtkClothSimulation* s, double v) { s->SetMaxTimeStep(v); }, false },
     { "Resolution", [](vtkClothSimulation* s, double v) { s->SetResolution(std::isnan(v) ? 1 : static_cast<int>(v), 1); }, false },
+    { "Integrator", [](vtkClothSimulation* s, double v) { s->SetIntegrator(std::isnan(v) ? 9 : static_cast<int>(v) - 1); }, true },
+    { "LinearSolver", [](vtkClothSimulation* s, double v) { s->SetLinearSolver(std::isnan(v) ? 9 : static_cast<int>(v) - 1); }, true },
+    { "SolverTolerance", [](vtkClothSimulation* s, double v) { s->SetSolverTolerance(v); }, false },
+    { "SolverMaxIterations", [](vtkClothSimulation* s, double v) { s->SetSolverMaxIterations(std::isnan(v) ? -7 : static_cast<int>(v)); }, false },
+    { "MaxStrainChange", [](vtkClothSimulation* s, double v) { s->SetMaxStrainChange(v); }, false },
   };
   for (const Property& property : properties)
   {
@@ -439,6 +482,7 @@ int TestClothSimulationPipeline(int, char*[])
   testMaterialFile();
   testWaveScene();
   testKesScenes();
+  testIntegrators();
   testBadInput();
   std::cout << (failures == 0 ? "all checks passed" : "checks failed: ") << (failures ? std::to_string(failures) : "") << "\n";
   return failures == 0 ? 0 : 1;

@@ -1,0 +1,46 @@
+// Velocity Verlet halves, OpenMP-parallel over particles.
+#include "Leapfrog.h"
+
+namespace cloth
+{
+
+void leapfrogDrift(ClothState& s, const ForceField& f, double h, LeapfrogWorkspace& ws)
+{
+  const long long n = static_cast<long long>(s.size());
+  ws.halfVx.resize(s.size());
+  ws.halfVy.resize(s.size());
+  ws.halfVz.resize(s.size());
+#pragma omp parallel for schedule(static)
+  for (long long q = 0; q < n; ++q)
+  {
+    const std::size_t p = static_cast<std::size_t>(q);
+    const double free = s.pinned[p] ? 0.0 : 1.0;
+    const double hOverM = free * h / s.mass[p];
+    ws.halfVx[p] = free * (s.vx[p] + 0.5 * hOverM * f.fx[p]);
+    ws.halfVy[p] = free * (s.vy[p] + 0.5 * hOverM * f.fy[p]);
+    ws.halfVz[p] = free * (s.vz[p] + 0.5 * hOverM * f.fz[p]);
+    s.x[p] += h * ws.halfVx[p];
+    s.y[p] += h * ws.halfVy[p];
+    s.z[p] += h * ws.halfVz[p];
+    s.vx[p] = free * (s.vx[p] + hOverM * f.fx[p]);
+    s.vy[p] = free * (s.vy[p] + hOverM * f.fy[p]);
+    s.vz[p] = free * (s.vz[p] + hOverM * f.fz[p]);
+  }
+}
+
+void leapfrogKick(ClothState& s, const ForceField& f, double h, const LeapfrogWorkspace& ws)
+{
+  const long long n = static_cast<long long>(s.size());
+#pragma omp parallel for schedule(static)
+  for (long long q = 0; q < n; ++q)
+  {
+    const std::size_t p = static_cast<std::size_t>(q);
+    const double free = s.pinned[p] ? 0.0 : 1.0;
+    const double halfHOverM = free * 0.5 * h / s.mass[p];
+    s.vx[p] = ws.halfVx[p] + halfHOverM * f.fx[p];
+    s.vy[p] = ws.halfVy[p] + halfHOverM * f.fy[p];
+    s.vz[p] = ws.halfVz[p] + halfHOverM * f.fz[p];
+  }
+}
+
+} // namespace cloth
