@@ -111,7 +111,9 @@ options and --threads; writes no files):
   --segments N              particle spacings along the overhang (default 24)
 
 Progress goes to stderr; the last line on stdout is one JSON object with
-particles, steps, simulated_s, wall_s, particle_steps_per_s, max_strain, min_z.
+particles, integrator, steps, solver_iterations (semi-implicit step: CG
+iterations or Gauss-Seidel sweeps in all), rejected_steps, simulated_s, wall_s,
+particle_steps_per_s, max_strain, min_z.
 )";
 
 struct UsageError : std::runtime_error
@@ -738,7 +740,11 @@ int main(int argc, char* argv[])
             << source->GetResolution()[1] << "]"
             << ", \"particles\": " << static_cast<long long>(particles)
             << ", \"threads\": " << threads
+            << ", \"integrator\": "
+            << jsonString(cloth::integratorName(static_cast<cloth::Integrator>(source->GetIntegrator())))
             << ", \"steps\": " << static_cast<long long>(steps)
+            << ", \"solver_iterations\": " << static_cast<long long>(fieldValue(last, "SolverIterationsTotal"))
+            << ", \"rejected_steps\": " << static_cast<long long>(fieldValue(last, "RejectedSteps"))
             << ", \"frames\": " << reporter.times.size()
             << ", \"simulated_s\": " << jsonNumber(fieldValue(last, "SimulationTime"))
             << ", \"wall_s\": " << jsonNumber(wall)

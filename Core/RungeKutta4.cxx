@@ -16,7 +16,7 @@ void rungeKutta4Step(
   }
   else
   {
-    // The held branches and seen values of this step.
+    // The branches, held over this step (the stage forces only read them).
     stage.weftBranch = s.weftBranch;
     stage.warpBranch = s.warpBranch;
     stage.quadrantBranch = s.quadrantBranch;

@@ -8,6 +8,7 @@
 #include "Simulation.h"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -293,4 +294,24 @@ TEST(Integrators, EveryIntegratorKeepsPinsAndLandsOnOutputTimes)
     EXPECT_LT(sim.state().z[sim.state().grid.index(0, 4)], start.z[sim.state().grid.index(0, 4)])
       << integratorName(integrator) << ": the free bottom edge falls";
   }
+}
+
+TEST(Integrators, SemiImplicitResultDoesNotDependOnThreadCount)
+{
+  // The Jacobian is assembled in row colours and CG's products split by rows,
+  // so the step is bit-identical for any number of threads.
+  std::vector<ClothState> results;
+  const int saved = omp_get_max_threads();
+  for (int threads : { 1, 2 })
+  {
+    omp_set_num_threads(threads);
+    Simulation sim(hanging(17), cotton(), controlFor(Integrator::SemiImplicitEuler, 0.01));
+    sim.advanceTo(0.1);
+    results.push_back(sim.state());
+  }
+  omp_set_num_threads(saved);
+  ASSERT_EQ(results[0].stepCount, results[1].stepCount);
+  EXPECT_EQ(results[0].x, results[1].x);
+  EXPECT_EQ(results[0].z, results[1].z);
+  EXPECT_EQ(results[0].vz, results[1].vz);
 }

@@ -1,7 +1,7 @@
 # pvpython tests: the plugin as a ParaView user scripts it. Run under xvfb-run -a
 # (the play test renders).
 find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
-foreach (test IN ITEMS TestClothPlay TestClothBadInput TestClothKesLoop)
+foreach (test IN ITEMS TestClothPlay TestClothBadInput TestClothKesLoop TestClothIntegrators)
   add_test(NAME Python.${test}
     COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py" "${CLOTH_PLUGIN_LIBRARY}")
@@ -29,7 +29,7 @@ set_tests_properties(Python.TestClothsimOutput PROPERTIES
 add_test(NAME Apps.ClothsimJson
   COMMAND clothsim --resolution 17 17 --spacing 0.0625 --duration 0.1 --no-output --threads 2 --quiet)
 set_tests_properties(Apps.ClothsimJson PROPERTIES PASS_REGULAR_EXPRESSION
-  "\"particles\": 289, \"threads\": 2, \"steps\": [1-9][0-9]*, .*\"simulated_s\": 0.1, \"wall_s\": [0-9.e-]+, \"particle_steps_per_s\": [0-9.e+]+, .*\"max_strain\": [0-9.e-]+, .*\"min_z\": -?[0-9.e-]+")
+  "\"particles\": 289, \"threads\": 2, \"integrator\": \"Explicit Euler\", \"steps\": [1-9][0-9]*, .*\"simulated_s\": 0.1, \"wall_s\": [0-9.e-]+, \"particle_steps_per_s\": [0-9.e+]+, .*\"max_strain\": [0-9.e-]+, .*\"min_z\": -?[0-9.e-]+")
 add_test(NAME Apps.ClothsimRejectsBadOption COMMAND clothsim --resolution 65 x)
 set_tests_properties(Apps.ClothsimRejectsBadOption PROPERTIES PASS_REGULAR_EXPRESSION
   "--resolution expects an integer, got 'x'")
@@ -42,6 +42,25 @@ set_tests_properties(Apps.ClothsimRejectsUnknownPreset PROPERTIES PASS_REGULAR_E
 add_test(NAME Apps.ClothsimPreset
   COMMAND clothsim --preset wool-polyester --resolution 17 17 --spacing 0.0625 --duration 0.05 --no-output --threads 1 --quiet)
 set_tests_properties(Apps.ClothsimPreset PROPERTIES PASS_REGULAR_EXPRESSION "\"simulated_s\": 0.05, ")
+# Each integrator by name; the semi-implicit one with each solver reports its
+# solves, and an unknown name lists the choices.
+foreach(integrator IN ITEMS explicit-euler leapfrog rk4)
+  add_test(NAME Apps.ClothsimIntegrator.${integrator}
+    COMMAND clothsim --preset cotton --resolution 9 9 --spacing 0.125 --duration 0.05 --integrator ${integrator}
+      --no-output --threads 1 --quiet)
+  set_tests_properties(Apps.ClothsimIntegrator.${integrator} PROPERTIES PASS_REGULAR_EXPRESSION
+    "\"solver_iterations\": 0, .*\"simulated_s\": 0.05, ")
+endforeach()
+foreach(solver IN ITEMS cg gauss-seidel)
+  add_test(NAME Apps.ClothsimIntegrator.semi-implicit-${solver}
+    COMMAND clothsim --preset cotton --resolution 9 9 --spacing 0.125 --duration 0.05
+      --integrator semi-implicit-euler --solver ${solver} --max-dt 0.01 --no-output --threads 1 --quiet)
+  set_tests_properties(Apps.ClothsimIntegrator.semi-implicit-${solver} PROPERTIES PASS_REGULAR_EXPRESSION
+    "\"integrator\": \"Semi-Implicit Euler\", \"steps\": [1-9][0-9]?, \"solver_iterations\": [1-9][0-9]*, .*\"simulated_s\": 0.05, ")
+endforeach()
+add_test(NAME Apps.ClothsimRejectsUnknownIntegrator COMMAND clothsim --integrator verlet)
+set_tests_properties(Apps.ClothsimRejectsUnknownIntegrator PROPERTIES PASS_REGULAR_EXPRESSION
+  "unknown integrator 'verlet' \\(available: explicit-euler, semi-implicit-euler, leapfrog, rk4\\)")
 
 # The shipped example script keeps working (documentation, not physics).
 add_test(NAME Python.ExampleC0Study
