@@ -90,8 +90,9 @@
           warp), shear k = G (mean of warp and weft) and d = -2HG/2, and C0 (if given) are
           used instead of Areal Density, k Bending, d Bending, k Shear, d Shear and C0 below;
           M and F still scale them. Custom uses those properties. A .kes Material File, when
-          set, takes precedence. The fields below keep showing their own values: the values
-          in use are in the output's field data (kBending, dBending, kShear, dShear,
+          set, takes precedence. The fields below are greyed out while a preset is
+          chosen: they keep their own values, which are still checked but not used; the
+          values in use are in the output's field data (kBending, dBending, kShear, dShear,
           ArealDensityUsed).
         </Documentation>
       </IntVectorProperty>
@@ -123,6 +124,9 @@
           Fabric weight in kg/m^2 (greater than 0; 0.2 is a 200 g/m^2 cotton). Particle
           masses follow section 3.4: full area inside, half on edges, a quarter at corners.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="Material" value="0" />
+        </Hints>
       </DoubleVectorProperty>
 
       <DoubleVectorProperty name="C0" command="SetC0"
@@ -133,6 +137,9 @@
           (paper eq. 6, 7, 10), in J (greater than 0). A segment at strain e carries the
           tension 5 C0 e^4 / sigma (N).
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="Material" value="0" />
+        </Hints>
       </DoubleVectorProperty>
 
       <DoubleVectorProperty name="StretchDamping" label="Stretch Damping" command="SetStretchDamping"
@@ -156,6 +163,9 @@
           the paper's Figure 3, and stores sigma^2 k K^2 / 2. Used when Material is Custom
           and no .kes Material File is set.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="Material" value="0" />
+        </Hints>
       </DoubleVectorProperty>
 
       <DoubleVectorProperty name="dBending" label="d Bending" command="SetBendingD"
@@ -169,6 +179,9 @@
           a released bend rests off flat at |K| = |d| / k (the deformed equilibrium of
           Figure 14). Acts on bending out of the cloth's plane.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="Material" value="0" />
+        </Hints>
       </DoubleVectorProperty>
 
       <DoubleVectorProperty name="kShear" label="k Shear" command="SetShearK"
@@ -180,6 +193,9 @@
           quadrant angles around a particle carries the force per length k phi, phi its
           departure from 90 degrees, opening and closing quadrants separately.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="Material" value="0" />
+        </Hints>
       </DoubleVectorProperty>
 
       <DoubleVectorProperty name="dShear" label="d Shear" command="SetShearD"
@@ -190,6 +206,9 @@
           0.5 degrees). A quadrant's force per length follows k phi - d while its angle grows
           and k phi + d while it shrinks, moving between them over 0.1 degree.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="Material" value="0" />
+        </Hints>
       </DoubleVectorProperty>
 
       <DoubleVectorProperty name="M" command="SetM"

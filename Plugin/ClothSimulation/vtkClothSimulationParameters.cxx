@@ -60,6 +60,16 @@ ModelParameters modelParameters(vtkClothSimulation* source, KesLoopFit* loopFit)
   // A .kes file replaces the whole fabric; otherwise the preset or k and d give
   // it, and a loop file then replaces one of its loops.
   const bool wholeFabricFromFile = !file.empty() && !loop;
+  // The panel's fabric is checked even when a preset or a file replaces it: a
+  // NaN or a negative value in a field is reported, not silently ignored.
+  Parameterization fabric;
+  std::copy_n(source->GetBendingK(), 2, fabric.bendingK);
+  std::copy_n(source->GetBendingD(), 2, fabric.bendingD);
+  fabric.shearK = source->GetShearK();
+  fabric.shearD = source->GetShearD();
+  validate(fabric);
+  requirePositive("ArealDensity", model.arealDensity);
+  requirePositive("C0", model.c0);
   if (!wholeFabricFromFile && source->GetMaterial() != vtkClothSimulation::MATERIAL_CUSTOM)
   {
     // Throws, naming the property, for a value outside the menu.
@@ -67,12 +77,6 @@ ModelParameters modelParameters(vtkClothSimulation* source, KesLoopFit* loopFit)
   }
   else if (!wholeFabricFromFile)
   {
-    Parameterization fabric;
-    std::copy_n(source->GetBendingK(), 2, fabric.bendingK);
-    std::copy_n(source->GetBendingD(), 2, fabric.bendingD);
-    fabric.shearK = source->GetShearK();
-    fabric.shearD = source->GetShearD();
-    validate(fabric);
     applyParameterization(fabric, model);
   }
   try

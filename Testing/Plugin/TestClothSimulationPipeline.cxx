@@ -255,6 +255,18 @@ void testBadInput()
     }
   }
 
+  // A preset replaces the fabric fields, but a bad value in one is still named
+  // rather than silently ignored.
+  {
+    auto source = smallSource();
+    source->SetMaterial(vtkClothSimulation::MATERIAL_COTTON);
+    ErrorLog log(source);
+    source->SetShearK(std::numeric_limits<double>::quiet_NaN());
+    source->UpdateTimeStep(0.1);
+    CHECK(log.contains("kShear"), "a NaN kShear under the Cotton preset is named");
+    CHECK(source->GetOutput()->GetNumberOfPoints() == 0, "and gives an empty output");
+  }
+
   // A simulation that blows up reports it and keeps the last good state.
   auto source = smallSource();
   ErrorLog log(source);
