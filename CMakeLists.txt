@@ -31,6 +31,17 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
 # Only the components actually used: a bare find_package(ParaView) asks for every
 # VTK third-party package (FFMPEG, GDAL, ...) and fails on Debian.
 find_package(ParaView 5.11 REQUIRED COMPONENTS VTKExtensionsIOCore)
+if (PARAVIEW_USE_QT)
+  # The plugin's properties-panel widget links ParaView's Qt components, whose
+  # imported targets name these packages without finding them (as for MPI and
+  # Python above); they must be found here, beside ParaView's imported targets.
+  list(APPEND CMAKE_MODULE_PATH "${ParaView_DIR}/vtk")
+  find_package(Qt5 REQUIRED COMPONENTS Core OpenGL Widgets)
+  find_package(LibXml2 REQUIRED)
+  find_package(Boost REQUIRED)
+  find_package(HDF5 REQUIRED COMPONENTS C HL)
+  find_package(NetCDF REQUIRED)
+endif ()
 if (BUILD_TESTING)
   # The rendering test's modules: their own dependencies (X11, GLEW, ...) are
   # found only when asked for by name, and must be found in this directory, where

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   paraview paraview-dev python3-paraview
   libeigen3-dev libgtest-dev libbenchmark-dev
-  qtbase5-dev qttools5-dev libqt5svg5-dev qtxmlpatterns5-dev-tools
+  qtbase5-dev qttools5-dev libqt5svg5-dev qtxmlpatterns5-dev-tools libqt5opengl5-dev
   libopenmpi-dev libhdf5-openmpi-dev libnetcdf-dev
   python3-dev libutfcpp-dev liblz4-dev libdouble-conversion-dev
   libglew-dev libtiff-dev libx11-dev libxt-dev

@@ -77,7 +77,7 @@
       </DoubleVectorProperty>
 
       <IntVectorProperty name="Material" command="SetMaterial"
-        number_of_elements="1" default_values="0">
+        number_of_elements="1" default_values="0" panel_widget="cloth_material">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Custom" />
           <Entry value="1" text="Cotton" />
@@ -90,10 +90,11 @@
           warp), shear k = G (mean of warp and weft) and d = -2HG/2, and C0 (if given) are
           used instead of Areal Density, k Bending, d Bending, k Shear, d Shear and C0 below;
           M and F still scale them. Custom uses those properties. A .kes Material File, when
-          set, takes precedence. The fields below are greyed out while a preset is
-          chosen: they keep their own values, which are still checked but not used; the
-          values in use are in the output's field data (kBending, dBending, kShear, dShear,
-          ArealDensityUsed).
+          set, takes precedence. Picking a preset in this menu writes its values into the
+          fields below, which are greyed out while a preset is chosen; back on Custom they
+          keep those values as a starting point. (A script setting Material leaves the
+          fields as they are; the values in use are always in the output's field data:
+          kBending, dBending, kShear, dShear, ArealDensityUsed.)
         </Documentation>
       </IntVectorProperty>
 

@@ -11,3 +11,14 @@ add_test(NAME GUI.ClothSimulationPlay
     "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/ClothSimulationPlay.xml"
     --exit)
 set_tests_properties(GUI.ClothSimulationPlay PROPERTIES LABELS "gui" TIMEOUT 300)
+
+# The Material menu fills the fabric fields from the chosen preset
+# (Plugin/pqClothMaterialPropertyWidget.h).
+add_test(NAME GUI.ClothMaterialMenu
+  COMMAND "${PARAVIEW_EXECUTABLE}" --dr
+    "--plugin-search-paths=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/ClothSimulation"
+    --plugins=ClothSimulation
+    "--test-directory=${CMAKE_BINARY_DIR}/Testing/Temporary"
+    "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/ClothMaterialMenu.xml"
+    --exit)
+set_tests_properties(GUI.ClothMaterialMenu PROPERTIES LABELS "gui" TIMEOUT 300)

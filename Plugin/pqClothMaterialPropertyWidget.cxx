@@ -1,0 +1,88 @@
+// Material menu that fills the fabric fields from the chosen preset.
+#include "pqClothMaterialPropertyWidget.h"
+
+#include "Material.h"
+#include "MaterialPresets.h"
+#include "Parameterization.h"
+#include "SimulationParameters.h"
+
+#include "vtkSMEnumerationDomain.h"
+#include "vtkSMProperty.h"
+#include "vtkSMPropertyHelper.h"
+#include "vtkSMProxy.h"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+
+#include <stdexcept>
+
+pqClothMaterialPropertyWidget::pqClothMaterialPropertyWidget(
+  vtkSMProxy* proxy, vtkSMProperty* property, QWidget* parent)
+  : Superclass(proxy, parent)
+  , Menu(new QComboBox(this))
+{
+  this->Menu->setObjectName("ComboBox");
+  if (auto* domain = property->FindDomain<vtkSMEnumerationDomain>())
+  {
+    for (unsigned int k = 0; k < domain->GetNumberOfEntries(); ++k)
+    {
+      this->Menu->addItem(domain->GetEntryText(k), domain->GetEntryValue(k));
+    }
+  }
+  auto* layout = new QHBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(this->Menu);
+
+  QObject::connect(this->Menu, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+    &pqClothMaterialPropertyWidget::materialChanged);
+  // activated: only a choice made in the menu, not the property link's updates.
+  QObject::connect(this->Menu, QOverload<int>::of(&QComboBox::activated), this,
+    [this](int index) { this->fillFabric(this->Menu->itemData(index).toInt()); });
+  this->addPropertyLink(this, "material", SIGNAL(materialChanged()), property);
+  // A menu has no editing state: a change is finished when made.
+  this->setChangeAvailableAsChangeFinished(true);
+}
+
+pqClothMaterialPropertyWidget::~pqClothMaterialPropertyWidget() = default;
+
+int pqClothMaterialPropertyWidget::material() const
+{
+  return this->Menu->currentData().toInt();
+}
+
+void pqClothMaterialPropertyWidget::setMaterial(int value)
+{
+  const int index = this->Menu->findData(value);
+  if (index >= 0 && index != this->Menu->currentIndex())
+  {
+    this->Menu->setCurrentIndex(index);
+  }
+}
+
+void pqClothMaterialPropertyWidget::fillFabric(int value)
+{
+  if (value == static_cast<int>(cloth::MaterialPreset::Custom))
+  {
+    return; // the fields are the fabric
+  }
+  vtkSMProxy* proxy = this->proxy();
+  cloth::ModelParameters model;
+  // A preset that does not state C0 keeps the field's.
+  model.c0 = vtkSMPropertyHelper(proxy, "C0").GetAsDouble();
+  try
+  {
+    cloth::applyMaterial(cloth::materialPreset(static_cast<cloth::MaterialPreset>(value)), model);
+  }
+  catch (const std::exception&)
+  {
+    return; // not a preset: the pipeline reports the bad Material value
+  }
+  // The preset's own k and d, before M and F (which the panel keeps separately).
+  const cloth::Parameterization fabric = cloth::parameterizationOf(model);
+  vtkSMPropertyHelper(proxy, "ArealDensity").Set(model.arealDensity);
+  vtkSMPropertyHelper(proxy, "C0").Set(model.c0);
+  vtkSMPropertyHelper(proxy, "kBending").Set(fabric.bendingK, 2);
+  vtkSMPropertyHelper(proxy, "dBending").Set(fabric.bendingD, 2);
+  vtkSMPropertyHelper(proxy, "kShear").Set(fabric.shearK);
+  vtkSMPropertyHelper(proxy, "dShear").Set(fabric.shearD);
+}
