@@ -148,7 +148,8 @@ ForceSummary assemble(const ClothState& s, const ModelParameters& model, double 
       const std::size_t p = g.index(i, j);
       inverseMass[p] = 1.0 / m[p];
       rootInverseMass[p] = std::sqrt(inverseMass[p]);
-      SegmentTerms t{};
+      SegmentTerms& t = segments[p]; // in place, as the centre terms below
+      t = SegmentTerms{};
       auto segment = [&](int k, std::size_t q) {
         const Vec3 d{ px[q] - px[p], py[q] - py[p], pz[q] - pz[p] };
         const double r = norm(d);
@@ -178,7 +179,6 @@ ForceSummary assemble(const ClothState& s, const ModelParameters& model, double 
       {
         segment(1, p + row);
       }
-      segments[p] = t;
     }
   }
 
@@ -216,7 +216,10 @@ ForceSummary assemble(const ClothState& s, const ModelParameters& model, double 
       for (int j = 0; j < nx; ++j)
       {
         const std::size_t p = g.index(i, j);
-        CentreTerms t{};
+        // Built in place: a local copy would be zeroed and then copied, 336
+        // bytes twice per particle, which the profile showed as a hot spot.
+        CentreTerms& t = terms[p];
+        t = CentreTerms{};
         Arm east, west, north, south;
         arms(i, j, p, east, west, north, south);
         // The term's share of the stiffness bound, for each of its particles
@@ -335,7 +338,6 @@ ForceSummary assemble(const ClothState& s, const ModelParameters& model, double 
         shearAngleOut[p] = quadrants > 0 ? angleSum / quadrants : 0.0;
         weftCurvatureOut[p] = weftCurvature;
         warpCurvatureOut[p] = warpCurvature;
-        terms[p] = t;
       }
     }
   }
