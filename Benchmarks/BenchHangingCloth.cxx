@@ -23,16 +23,41 @@ using namespace cloth;
 namespace
 {
 
+/// The hanging scene with n x n particles, always the 1 m x 1 m cloth.
+SceneParameters hangingScene(int n)
+{
+  SceneParameters scene;
+  scene.nx = scene.ny = n;
+  scene.spacing = 1.0 / (n - 1);
+  return scene;
+}
+
+/// The shipped cotton (the Cotton preset, Data/materials/cotton.kes).
+ModelParameters cotton()
+{
+  ModelParameters model;
+  applyMaterial(materialPreset(MaterialPreset::Cotton), model);
+  return model;
+}
+
+/// The rates every case reports for `steps` steps of `particles` particles
+/// over `simulated` seconds of simulated time.
+void reportStepRates(benchmark::State& state, double particles, long long steps, double simulated)
+{
+  state.counters["particle_steps_per_s"] =
+    benchmark::Counter(particles * static_cast<double>(steps), benchmark::Counter::kIsRate);
+  state.counters["steps_per_simulated_s"] = static_cast<double>(steps) / simulated;
+  state.counters["wall_s_per_simulated_s"] = benchmark::Counter(
+    simulated, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 void runHangingCloth(benchmark::State& state, const ModelParameters& model)
 {
   const int n = static_cast<int>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
   omp_set_num_threads(threads);
 
-  SceneParameters scene;
-  scene.nx = scene.ny = n;
-  scene.spacing = 1.0 / (n - 1); // always the 1 m x 1 m cloth
-  Simulation sim(scene, model, StepControl{});
+  Simulation sim(hangingScene(n), model, StepControl{});
   sim.advanceTo(0.05);
 
   const double span = 0.002; // simulated seconds per iteration
@@ -46,13 +71,9 @@ void runHangingCloth(benchmark::State& state, const ModelParameters& model)
     simulated += span;
   }
   const double particles = static_cast<double>(sim.state().size());
-  state.counters["particle_steps_per_s"] =
-    benchmark::Counter(particles * static_cast<double>(steps), benchmark::Counter::kIsRate);
-  state.counters["steps_per_simulated_s"] = static_cast<double>(steps) / simulated;
+  reportStepRates(state, particles, steps, simulated);
   state.counters["particles"] = particles;
   state.counters["threads"] = threads;
-  state.counters["wall_s_per_simulated_s"] = benchmark::Counter(
-    simulated, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void HangingClothExplicit(benchmark::State& state)
@@ -72,9 +93,7 @@ void HangingClothExplicitElastic(benchmark::State& state)
 // Data/materials/cotton.kes): bending and shear with their hysteresis loops.
 void HangingClothExplicitCotton(benchmark::State& state)
 {
-  ModelParameters model;
-  applyMaterial(materialPreset(MaterialPreset::Cotton), model);
-  runHangingCloth(state, model);
+  runHangingCloth(state, cotton());
 }
 
 // The full cotton model from t = 0 to span_ms with one integrator (its number in
@@ -84,11 +103,8 @@ void HangingClothCotton(benchmark::State& state)
   const int n = static_cast<int>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
   omp_set_num_threads(threads);
-  SceneParameters scene;
-  scene.nx = scene.ny = n;
-  scene.spacing = 1.0 / (n - 1);
-  ModelParameters model;
-  applyMaterial(materialPreset(MaterialPreset::Cotton), model);
+  const SceneParameters scene = hangingScene(n);
+  const ModelParameters model = cotton();
   StepControl control;
   control.integrator = static_cast<Integrator>(state.range(2));
   control.maxStep = 1e-3 * static_cast<double>(state.range(3));
@@ -107,13 +123,9 @@ void HangingClothCotton(benchmark::State& state)
   }
   const double particles = static_cast<double>(n) * n;
   state.SetLabel(integratorName(control.integrator));
-  state.counters["particle_steps_per_s"] =
-    benchmark::Counter(particles * static_cast<double>(steps), benchmark::Counter::kIsRate);
-  state.counters["steps_per_simulated_s"] = static_cast<double>(steps) / simulated;
+  reportStepRates(state, particles, steps, simulated);
   state.counters["solver_iterations_per_step"] =
     steps > 0 ? static_cast<double>(iterations) / static_cast<double>(steps) : 0.0;
-  state.counters["wall_s_per_simulated_s"] = benchmark::Counter(
-    simulated, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void cottonIntegratorCases(benchmark::internal::Benchmark* b)

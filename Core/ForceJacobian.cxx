@@ -14,6 +14,7 @@
 #include "StretchForce.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <utility>
 
@@ -183,14 +184,22 @@ double branchTangent(double s, double direction, double transition)
 
 int ForceJacobian::stencilIndex(int di, int dj)
 {
-  // (di + 2, dj + 2) on a 5 x 5 square, -1 off the stencil.
-  static constexpr int Table[25] = { -1, -1, 0, -1, -1, -1, 1, 2, 3, -1, 4, 5, 6, 7, 8, -1, 9, 10, 11, -1, -1,
-    -1, 12, -1, -1 };
+  // (di + 2, dj + 2) on a 5 x 5 square, -1 off the stencil; built from
+  // StencilOffsets, so the two cannot disagree.
+  static const std::array<int, 25> table = [] {
+    std::array<int, 25> t;
+    t.fill(-1);
+    for (int k = 0; k < StencilSize; ++k)
+    {
+      t[static_cast<std::size_t>(5 * (StencilOffsets[k][0] + 2) + (StencilOffsets[k][1] + 2))] = k;
+    }
+    return t;
+  }();
   if (di < -2 || di > 2 || dj < -2 || dj > 2)
   {
     return -1;
   }
-  return Table[5 * (di + 2) + (dj + 2)];
+  return table[static_cast<std::size_t>(5 * (di + 2) + (dj + 2))];
 }
 
 void prepareJacobianPattern(const ClothGrid& grid, ForceJacobian& out)

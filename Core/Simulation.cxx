@@ -141,25 +141,26 @@ double Simulation::explicitStep(double target)
   const double h = landingTimeStep(stable, remaining, Control);
   const double next = std::min(Control.maxStep, Control.maxGrowth * h);
 
-  switch (Control.integrator)
+  const bool leapfrog = Control.integrator == Integrator::Leapfrog;
+  if (leapfrog)
   {
-    case Integrator::Leapfrog:
-      leapfrogDrift(State, Forces, h, Verlet);
-      State.time = (h >= remaining) ? target : State.time + h;
-      evaluateForces(next, false);
-      leapfrogKick(State, Forces, h, Verlet);
-      updateKinematics();
-      break;
-    case Integrator::RungeKutta4:
-      rungeKutta4Step(State, Forces, Model, h, Stages);
-      State.time = (h >= remaining) ? target : State.time + h;
-      evaluateForces(next, false);
-      break;
-    default:
-      explicitEulerStep(State, Forces, h);
-      State.time = (h >= remaining) ? target : State.time + h;
-      evaluateForces(next, false);
-      break;
+    leapfrogDrift(State, Forces, h, Verlet);
+  }
+  else if (Control.integrator == Integrator::RungeKutta4)
+  {
+    rungeKutta4Step(State, Forces, Model, h, Stages);
+  }
+  else
+  {
+    explicitEulerStep(State, Forces, h);
+  }
+  State.time = (h >= remaining) ? target : State.time + h;
+  evaluateForces(next, false);
+  if (leapfrog)
+  {
+    // The second kick needs the forces at the new positions.
+    leapfrogKick(State, Forces, h, Verlet);
+    updateKinematics();
   }
   checkHealthy("during the step");
   return h;
