@@ -53,9 +53,14 @@ and shear (0, 8, -8, 0 degrees) tests on a specimen of --resolution particles
 (quasi-static, over --duration), write the specimen's .pvd and the loop as a KES
 loop CSV beside it (<output>-loop.csv, readable by --fit-loop and --material),
 and report the KES reading (B and 2HB, or G, 2HG and 2HG5, KES units).
+sphere-drape and table-drape drop a free sheet onto a sphere or a round table;
+cusick runs the Cusick drape test (a 30 cm specimen cut from --resolution NX
+particles across, on an 18 cm support disc) and prints its drape coefficient
+DC and the number of nodes (folds).
 
   --scene NAME              hanging (default) | wave | cantilever |
-                            kes-bending-weft | kes-bending-warp | kes-shear
+                            kes-bending-weft | kes-bending-warp | kes-shear |
+                            sphere-drape | table-drape | cusick
   --resolution NX NY        particles along x (weft) and z (warp), default 65 65
   --spacing M               rest distance between particles, m (default 0.015625)
   --preset NAME             shipped material: cotton | wool | wool-polyester |
@@ -81,6 +86,15 @@ and report the KES reading (B and 2HB, or G, 2HG and 2HG5, KES units).
   --c3 KG_M3                air resistance coefficient C3, kg/m^3 (default 0)
   --wind X Y Z              air velocity, m/s (default 0 0 0)
   --gravity X Y Z           m/s^2 (default 0 0 -9.81)
+  --thickness M             contact thickness: distance kept from obstacles,
+                            and below which the cloth repels itself, m
+                            (default 0.005)
+  --friction MUS MUK        Coulomb friction, static and kinetic (default 0.3
+                            0.25)
+  --restitution E           normal velocity kept on impact, [0, 1] (default 0)
+  --self-collision          the cloth cannot pass through itself (off by default)
+  --obstacle-radius M       sphere-drape / table-drape: the obstacle's radius, m
+                            (default a quarter / 0.3 of the sheet's width)
   --pinning NAME            none | corners | edge (default corners)
   --duration S              simulated time, s (default 2)
   --output-interval S       time between written frames, s (default 0.04)
@@ -113,7 +127,8 @@ options and --threads; writes no files):
 Progress goes to stderr; the last line on stdout is one JSON object with
 particles, integrator, steps, solver_iterations (semi-implicit step: CG
 iterations or Gauss-Seidel sweeps in all), rejected_steps, simulated_s, wall_s,
-particle_steps_per_s, max_strain, min_z.
+particle_steps_per_s, max_strain, min_z, contact_count,
+min_obstacle_distance_m (drapes), drape_coefficient and drape_nodes (cusick).
 )";
 
 struct UsageError : std::runtime_error
@@ -226,10 +241,24 @@ Options parse(int argc, char* argv[], vtkClothSimulation* source)
       {
         source->SetScene(vtkClothSimulation::SCENE_KES_SHEAR);
       }
+      else if (options.scene == "sphere-drape")
+      {
+        source->SetScene(vtkClothSimulation::SCENE_SPHERE_DRAPE);
+      }
+      else if (options.scene == "table-drape")
+      {
+        source->SetScene(vtkClothSimulation::SCENE_TABLE_DRAPE);
+      }
+      else if (options.scene == "cusick")
+      {
+        source->SetScene(vtkClothSimulation::SCENE_CUSICK);
+      }
+
       else if (options.scene != "cantilever")
       {
         throw UsageError("unknown scene '" + options.scene +
-          "' (available: hanging, wave, cantilever, kes-bending-weft, kes-bending-warp, kes-shear)");
+          "' (available: hanging, wave, cantilever, kes-bending-weft, kes-bending-warp, kes-shear, "
+          "sphere-drape, table-drape, cusick)");
       }
     }
     else if (a == "--resolution")
@@ -314,6 +343,28 @@ Options parse(int argc, char* argv[], vtkClothSimulation* source)
       const double y = parseNumber(a, value(a));
       const double z = parseNumber(a, value(a));
       source->SetWind(x, y, z);
+    }
+    else if (a == "--thickness")
+    {
+      source->SetThickness(parseNumber(a, value(a)));
+    }
+    else if (a == "--friction")
+    {
+      const double staticFriction = parseNumber(a, value(a));
+      const double kineticFriction = parseNumber(a, value(a));
+      source->SetFriction(staticFriction, kineticFriction);
+    }
+    else if (a == "--restitution")
+    {
+      source->SetRestitution(parseNumber(a, value(a)));
+    }
+    else if (a == "--self-collision")
+    {
+      source->SetSelfCollision(1);
+    }
+    else if (a == "--obstacle-radius")
+    {
+      source->SetObstacleRadius(parseNumber(a, value(a)));
     }
     else if (a == "--gravity")
     {
@@ -731,6 +782,13 @@ int main(int argc, char* argv[])
       return 1;
     }
   }
+  if (options.scene == "cusick")
+  {
+    std::cout << "Cusick drape coefficient DC = " << fieldValue(last, "DrapeCoefficient") << ", "
+              << fieldValue(last, "DrapeNodes") << " nodes, projected area "
+              << fieldValue(last, "ProjectedArea") * 1e4 << " cm^2 at t = " << fieldValue(last, "SimulationTime")
+              << " s\n";
+  }
   const double particles = static_cast<double>(last->GetNumberOfPoints());
   const double steps = fieldValue(last, "StepCount");
   double bounds[6];
@@ -755,7 +813,11 @@ int main(int argc, char* argv[])
             << ", \"flatness_deviation_m\": " << jsonNumber(fieldValue(last, "FlatnessDeviation"))
             << ", \"peak_strain\": " << jsonNumber(reporter.peakStrain)
             << ", \"min_z\": " << jsonNumber(bounds[4])
-            << ", \"kinetic_energy_J\": " << jsonNumber(fieldValue(last, "KineticEnergy")) << kesFigures
+            << ", \"kinetic_energy_J\": " << jsonNumber(fieldValue(last, "KineticEnergy"))
+            << ", \"contact_count\": " << static_cast<long long>(fieldValue(last, "ContactCount"))
+            << ", \"min_obstacle_distance_m\": " << jsonNumber(fieldValue(last, "MinObstacleDistance"))
+            << ", \"drape_coefficient\": " << jsonNumber(fieldValue(last, "DrapeCoefficient"))
+            << ", \"drape_nodes\": " << jsonNumber(fieldValue(last, "DrapeNodes")) << kesFigures
             << ", \"output\": " << (options.write ? jsonString(options.output) : "null") << "}"
             << std::endl;
   return 0;

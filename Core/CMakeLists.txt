@@ -17,6 +17,8 @@ add_library(ClothCore
   CantileverTest.cxx
   ClothGrid.cxx
   ClothState.cxx
+  DrapeMeasure.cxx
+  DrapeScene.cxx
   ExplicitEuler.cxx
   ForceAssembly.cxx
   ForceJacobian.cxx
@@ -27,12 +29,17 @@ add_library(ClothCore
   LinearSolve.cxx
   Material.cxx
   MaterialPresets.cxx
+  Obstacle.cxx
+  ObstacleContact.cxx
   Parameterization.cxx
   RungeKutta4.cxx
+  SelfCollision.cxx
   SemiImplicitEuler.cxx
   "${CMAKE_CURRENT_BINARY_DIR}/MaterialPresetText.cxx"
   Simulation.cxx
   SimulationParameters.cxx
+  SpatialHash.cxx
+  TriangleMeshObstacle.cxx
   VirtualKesTest.cxx
   WaveScene.cxx)
 target_include_directories(ClothCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

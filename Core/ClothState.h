@@ -18,6 +18,10 @@ struct ClothState
   std::vector<double> vx, vy, vz; // velocities, m/s
   std::vector<double> mass;       // kg
   std::vector<std::uint8_t> pinned; // 1: position prescribed, never integrated
+  // Which grid points are part of the cloth, for a specimen cut from the grid
+  // (the Cusick disc): 0 marks a point outside it, which is pinned, has no
+  // segment, hinge or quadrant, and is not output. Empty: the whole grid.
+  std::vector<std::uint8_t> present;
 
   // Bending hysteresis (BendingHysteresis.h), per hinge at its centre particle:
   // the branch s in [-1, 1] and the signed curvature (1/m) at the last update.
@@ -34,6 +38,9 @@ struct ClothState
   double lastTimeStep = 0.0;   // the most recent dt, s
 
   std::size_t size() const { return grid.size(); }
+  bool isPresent(std::size_t p) const { return present.empty() || present[p] != 0; }
+  /// True when the yarn segment between grid neighbours p and q exists.
+  bool linked(std::size_t p, std::size_t q) const { return present.empty() || (present[p] && present[q]); }
 };
 
 /// A state on `grid` with every particle at the origin, at rest and free, and

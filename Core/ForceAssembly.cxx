@@ -171,18 +171,20 @@ ForceSummary assemble(const ClothState& s, const ModelParameters& model, double 
         const double shorter = stretchResponse(std::max(r - reach, 0.5 * r), sigma, c0).stiffness;
         t.stiffness[k] = std::max({ longer, shorter, std::abs(now.force) * inverseLength });
       };
-      if (j + 1 < nx)
+      // A cut specimen (ClothState::present) has no segment to a point outside it.
+      if (j + 1 < nx && s.linked(p, p + 1))
       {
         segment(0, p + 1);
       }
-      if (i + 1 < ny)
+      if (i + 1 < ny && s.linked(p, p + row))
       {
         segment(1, p + row);
       }
     }
   }
 
-  // The four arms of particle p; inverseLength 0 where the grid has none.
+  // The four arms of particle p; inverseLength 0 where the grid (or the cut
+  // specimen) has none.
   auto arms = [&](int i, int j, std::size_t p, Arm& east, Arm& west, Arm& north, Arm& south) {
     if (j + 1 < nx)
     {
@@ -227,8 +229,10 @@ ForceSummary assemble(const ClothState& s, const ModelParameters& model, double 
         auto share = [&](double& slot, double bound, std::size_t a, std::size_t b) {
           slot += 2.0 * bound * std::max(std::max(inverseMass[a], inverseMass[p]), inverseMass[b]);
         };
-        const bool weftHinge = (bendWeft > 0.0 || weftHysteresis) && j > 0 && j + 1 < nx;
-        const bool warpHinge = (bendWarp > 0.0 || warpHysteresis) && i > 0 && i + 1 < ny;
+        const bool weftHinge =
+          (bendWeft > 0.0 || weftHysteresis) && west.inverseLength > 0.0 && east.inverseLength > 0.0;
+        const bool warpHinge =
+          (bendWarp > 0.0 || warpHysteresis) && south.inverseLength > 0.0 && north.inverseLength > 0.0;
         double weftCurvature = 0.0, warpCurvature = 0.0;
         // The four quadrants (CentreTerms order): their arms and shear angles, and
         // from them the sheet normal the bending hysteresis needs, the normalised
@@ -373,7 +377,8 @@ ForceSummary assemble(const ClothState& s, const ModelParameters& model, double 
         strain = std::max(strain, t.strain[k]);
         omegaSquared += t.stiffness[k] * (inverseMp + rootInverseMass[p] * rootInverseMass[arm.end]);
       };
-      const bool hasEast = j + 1 < nx, hasWest = j > 0, hasNorth = i + 1 < ny, hasSouth = i > 0;
+      const bool hasEast = east.inverseLength > 0.0, hasWest = west.inverseLength > 0.0;
+      const bool hasNorth = north.inverseLength > 0.0, hasSouth = south.inverseLength > 0.0;
       if (hasEast)
       {
         segment(east, p, 0);
@@ -477,9 +482,22 @@ ForceSummary assemble(const ClothState& s, const ModelParameters& model, double 
     summary.kineticEnergy += r.kineticEnergy;
     summary.finite = summary.finite && r.finite;
   }
+  if (model.contact.selfCollision)
+  {
+    const SelfRepulsion repulsion =
+      addSelfRepulsion(s, model, predictionStep, summary.speedMax, out.self, out.fx, out.fy, out.fz);
+    summary.repulsionEnergy = repulsion.energy;
+    summary.omegaSquaredMax = std::max(summary.omegaSquaredMax, repulsion.omegaSquaredMax);
+  }
+  else
+  {
+    out.self.pairs = 0;
+    out.self.start.clear();
+    out.self.stiffness.clear();
+  }
   summary.finite = summary.finite && std::isfinite(summary.omegaSquaredMax) &&
     std::isfinite(summary.stretchEnergy) && std::isfinite(summary.bendingEnergy) &&
-    std::isfinite(summary.shearEnergy);
+    std::isfinite(summary.shearEnergy) && std::isfinite(summary.repulsionEnergy);
   return summary;
 }
 

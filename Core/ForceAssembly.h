@@ -10,6 +10,7 @@
 #pragma once
 
 #include "ClothState.h"
+#include "SelfCollision.h"
 #include "SimulationParameters.h"
 
 #include <vector>
@@ -68,6 +69,7 @@ struct ForceField
   std::vector<double> inverseMass;      // workspace: 1 / m per particle, 1/kg
   std::vector<double> rootInverseMass;  // workspace: 1 / sqrt(m)
   std::vector<CentreTerms> centreTerms; // workspace of the assembly
+  SelfContacts self; // the self-collision pairs (when ContactParameters::selfCollision)
 
   void resize(std::size_t n)
   {
@@ -100,14 +102,15 @@ struct ForceSummary
   double stretchEnergy = 0.0;  // sum of S and R over all segments, J
   double bendingEnergy = 0.0;  // sum over all weft and warp hinges, J
   double shearEnergy = 0.0;    // sum over all quadrants, J
+  double repulsionEnergy = 0.0; // self-collision R over the touching pairs, J
   double gravityEnergy = 0.0;  // -sum m g.x, J (zero at the origin)
   double kineticEnergy = 0.0;  // sum m v^2 / 2 over free particles, J
   bool finite = true;          // false when a force or position is NaN/inf
 
-  /// Gravity, stretch, bending and shear energy, J.
+  /// Gravity, stretch, bending, shear and self-collision energy, J.
   double potentialEnergy() const
   {
-    return gravityEnergy + stretchEnergy + bendingEnergy + shearEnergy;
+    return gravityEnergy + stretchEnergy + bendingEnergy + shearEnergy + repulsionEnergy;
   }
 };
 

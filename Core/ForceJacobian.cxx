@@ -300,7 +300,7 @@ void assembleForceJacobian(const ClothState& s, const ModelParameters& model, co
     // Stretch segments east (k = 0) and north (k = 1) of p, with their damping.
     for (int k = 0; k < 2; ++k)
     {
-      const bool present = k == 0 ? j + 1 < nx : i + 1 < ny;
+      const bool present = own.inverseLength[k] > 0.0; // absent at the edges and outside a cut specimen
       if (!present)
       {
         continue;
@@ -378,12 +378,12 @@ void assembleForceJacobian(const ClothState& s, const ModelParameters& model, co
       }
       addArmTerm(stiffness, a, centre, b, j);
     };
-    if ((bendWeft > 0.0 || weftHysteresis) && j > 0 && j + 1 < nx)
+    if ((bendWeft > 0.0 || weftHysteresis) && w.inverseLength > 0.0 && e.inverseLength > 0.0)
     {
       hinge(w, west, e, east, (i == 0 || i == ny - 1) ? 0.5 : 1.0, bendWeft, weftHysteresis,
         model.bendingHysteresisWeft, s.weftBranch);
     }
-    if ((bendWarp > 0.0 || warpHysteresis) && i > 0 && i + 1 < ny)
+    if ((bendWarp > 0.0 || warpHysteresis) && so.inverseLength > 0.0 && nn.inverseLength > 0.0)
     {
       hinge(so, south, nn, north, (j == 0 || j == nx - 1) ? 0.5 : 1.0, bendWarp, warpHysteresis,
         model.bendingHysteresisWarp, s.warpBranch);
@@ -447,8 +447,9 @@ void assembleForceJacobian(const ClothState& s, const ModelParameters& model, co
     Mat3 drag = (-model.viscousDamping * mp) * Mat3::Identity();
     if (model.c3 > 0.0)
     {
-      const Vec3 normal = surfaceNormal(j + 1 < nx ? &e.unit : nullptr, j > 0 ? &w.unit : nullptr,
-        i + 1 < ny ? &nn.unit : nullptr, i > 0 ? &so.unit : nullptr);
+      const Vec3 normal = surfaceNormal(e.inverseLength > 0.0 ? &e.unit : nullptr,
+        w.inverseLength > 0.0 ? &w.unit : nullptr, nn.inverseLength > 0.0 ? &nn.unit : nullptr,
+        so.inverseLength > 0.0 ? &so.unit : nullptr);
       const Vector3d n = toEigen(normal);
       const Vector3d relativeWind = toEigen(model.wind) - velocity(p);
       const double area = mp * inverseDensity;
@@ -461,6 +462,17 @@ void assembleForceJacobian(const ClothState& s, const ModelParameters& model, co
       }
     }
     damping.add(p, 0, 0, drag);
+
+    // Self-collision (Definite only): R'' n n^T of each touching pair on p's
+    // own block, the partner held. The pairs are outside the stencil; holding
+    // the partner keeps the matrix definite and the repulsion implicit.
+    if (!exact && forces.self.stiffness.size() == s.size())
+    {
+      const auto& k = forces.self.stiffness[p];
+      Mat3 repulsion;
+      repulsion << k[0], k[3], k[4], k[3], k[1], k[5], k[4], k[5], k[2];
+      stiffness.add(p, 0, 0, -repulsion);
+    }
   };
 
   for (int colour = 0; colour < 3; ++colour)

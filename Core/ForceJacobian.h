@@ -35,7 +35,11 @@
 //               branch rule of HysteresisBranch.h is one-sided, not
 //               differentiable at a reversal; for d = 0 the larger side); the
 //               held-branch geometric part is dropped;
-//             - air: the isotropic part C3 a |n.U| of the drag's dF/dv.
+//             - air: the isotropic part C3 a |n.U| of the drag's dF/dv;
+//             - self-collision (SelfCollision.h): R''(r) n n^T of each touching
+//               pair on the particle's own block, the partner held (its
+//               coupling block is outside the stencil). The Exact form leaves
+//               self-collision out.
 #pragma once
 
 #include "ClothState.h"

@@ -20,6 +20,9 @@ namespace cloth
 struct LeapfrogWorkspace
 {
   std::vector<double> halfVx, halfVy, halfVz; // v(1/2), m/s
+  // The velocities before the contact impulses of the step (Simulation adds
+  // the impulses to v(1/2) as well), m/s.
+  std::vector<double> beforeContactVx, beforeContactVy, beforeContactVz;
 };
 
 /// First kick and the drift: x1 = x0 + h v(1/2), keeping v(1/2) in ws, and

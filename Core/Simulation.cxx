@@ -6,6 +6,7 @@
 #include "ExplicitEuler.h"
 #include "ForceJacobian.h"
 #include "CantileverScene.h"
+#include "DrapeScene.h"
 #include "HangingScene.h"
 #include "WaveScene.h"
 
@@ -31,7 +32,7 @@ double largestStrainChange(const ClothState& s, const ForceField& before)
   for (long long q = 0; q < n; ++q)
   {
     const std::size_t p = static_cast<std::size_t>(q);
-    const bool ends[2] = { (p % row) + 1 < row, p + row < s.size() };
+    const bool ends[2] = { (p % row) + 1 < row && s.linked(p, p + 1), p + row < s.size() && s.linked(p, p + row) };
     const std::size_t to[2] = { p + 1, p + row };
     for (int k = 0; k < 2; ++k)
     {
@@ -58,6 +59,11 @@ ClothState makeScene(const SceneParameters& scene, const ModelParameters& model)
     case SceneKind::KesBendingWarp:
     case SceneKind::KesShear:
       throw std::invalid_argument("Scene: the KES tests are quasi-static, run by VirtualKesTest, not simulated");
+    case SceneKind::SphereDrape:
+    case SceneKind::TableDrape:
+    case SceneKind::Cusick:
+    case SceneKind::Sheet:
+      return makeDrapeSheet(scene, model);
     case SceneKind::Hanging:
       break;
   }
@@ -69,6 +75,10 @@ Simulation::Simulation(
   const SceneParameters& scene, const ModelParameters& model, const StepControl& control)
   : Simulation(makeScene(scene, model), model, control)
 {
+  if (isDrape(scene.kind))
+  {
+    setObstacles(drapeObstacles(scene));
+  }
 }
 
 Simulation::Simulation(ClothState initial, const ModelParameters& model, const StepControl& control)
@@ -81,7 +91,8 @@ Simulation::Simulation(ClothState initial, const ModelParameters& model, const S
   validateGrid(State.grid);
   const std::size_t n = State.grid.size();
   if (State.x.size() != n || State.y.size() != n || State.z.size() != n || State.vx.size() != n ||
-    State.vy.size() != n || State.vz.size() != n || State.mass.size() != n || State.pinned.size() != n)
+    State.vy.size() != n || State.vz.size() != n || State.mass.size() != n || State.pinned.size() != n ||
+    (!State.present.empty() && State.present.size() != n))
   {
     throw std::invalid_argument("the initial state does not have one entry per particle");
   }
@@ -155,6 +166,7 @@ double Simulation::explicitStep(double target)
     explicitEulerStep(State, Forces, h);
   }
   State.time = (h >= remaining) ? target : State.time + h;
+  applyContacts(h);
   evaluateForces(next, false);
   if (leapfrog)
   {
@@ -195,6 +207,7 @@ double Simulation::semiImplicitStep(double target)
         const bool easy = 2 * solve.iterations <= Control.solverMaxIterations &&
           2.0 * strainChange <= Control.maxStrainChange;
         ProposedStep = std::min(Control.maxStep, easy ? Control.maxGrowth * h : h);
+        applyContacts(h);
         evaluateForces(ProposedStep, false);
         checkHealthy("during the step");
         return h;
@@ -232,6 +245,77 @@ double Simulation::semiImplicitStep(double target)
   }
 }
 
+StartPlacement Simulation::setObstacles(ObstacleSet obstacles)
+{
+  for (const auto& obstacle : obstacles)
+  {
+    if (!obstacle)
+    {
+      throw std::invalid_argument("an obstacle is missing (null)");
+    }
+    obstacle->moveTo(State.time);
+  }
+  ClothState before = State;
+  ContactField contactsBefore = Contacts;
+  const StartPlacement placement = placeOutsideObstacles(State, obstacles, Model.contact, Contacts);
+  if (placement.moved > 0)
+  {
+    const ForceField forcesBefore = Forces;
+    const ForceSummary summaryBefore = Summary;
+    evaluateForces(Control.maxStep, State.stepCount == 0);
+    if (!Summary.finite || !(Summary.strainMax < DivergedStrain))
+    {
+      State = std::move(before);
+      Contacts = std::move(contactsBefore);
+      Forces = forcesBefore;
+      Summary = summaryBefore;
+      std::ostringstream msg;
+      msg << placement.moved << " cloth particles start inside an obstacle or closer than Thickness to it "
+          << "(the deepest " << -placement.deepest << " m inside); moving them out to its surface would "
+          << "stretch a yarn segment to strain " << Summary.strainMax
+          << ". Place the cloth outside the obstacle (or the obstacle away from the cloth)";
+      throw SimulationError(msg.str());
+    }
+  }
+  Obstacles = std::move(obstacles);
+  return placement;
+}
+
+void Simulation::applyContacts(double h)
+{
+  if (Obstacles.empty() && !Model.contact.selfCollision)
+  {
+    return;
+  }
+  // The leapfrog kick starts from its own half-step velocity: the impulses
+  // must reach it too.
+  const bool leapfrog = Control.integrator == Integrator::Leapfrog;
+  if (leapfrog)
+  {
+    Verlet.beforeContactVx = State.vx;
+    Verlet.beforeContactVy = State.vy;
+    Verlet.beforeContactVz = State.vz;
+  }
+  if (Model.contact.selfCollision)
+  {
+    applySelfFriction(State, Model.contact, Forces.self, h);
+  }
+  for (const auto& obstacle : Obstacles)
+  {
+    obstacle->moveTo(State.time);
+  }
+  resolveObstacleContacts(State, Obstacles, Model.contact, h, Contacts);
+  if (leapfrog)
+  {
+    for (std::size_t p = 0; p < State.size(); ++p)
+    {
+      Verlet.halfVx[p] += State.vx[p] - Verlet.beforeContactVx[p];
+      Verlet.halfVy[p] += State.vy[p] - Verlet.beforeContactVy[p];
+      Verlet.halfVz[p] += State.vz[p] - Verlet.beforeContactVz[p];
+    }
+  }
+}
+
 void Simulation::updateKinematics()
 {
   double kinetic = 0.0, speedMax = 0.0;
@@ -263,10 +347,12 @@ bool Simulation::advanceTo(double time, const ProgressCallback& progress)
   const ClothState lastGood = State;
   const ForceField lastGoodForces = Forces;
   const ForceSummary lastGoodSummary = Summary;
+  const ContactField lastGoodContacts = Contacts;
   auto rollBack = [&]() {
     State = lastGood;
     Forces = lastGoodForces;
     Summary = lastGoodSummary;
+    Contacts = lastGoodContacts;
   };
 
   try

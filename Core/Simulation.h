@@ -9,6 +9,7 @@
 #include "ClothState.h"
 #include "ForceAssembly.h"
 #include "Leapfrog.h"
+#include "ObstacleContact.h"
 #include "RungeKutta4.h"
 #include "SemiImplicitEuler.h"
 #include "SimulationParameters.h"
@@ -61,6 +62,15 @@ public:
   };
   const SolverStatistics& solverStatistics() const { return Solver; }
 
+  /// The obstacles the cloth collides with (ObstacleContact.h), replacing any
+  /// before; the caller may move them between calls (Obstacle::moveTo is called
+  /// at every step's end time). Free particles that are closer than the
+  /// thickness now, or inside, are moved out to it; the result says how many.
+  StartPlacement setObstacles(ObstacleSet obstacles);
+  const ObstacleSet& obstacles() const { return Obstacles; }
+  /// Which particles touched an obstacle in the last step.
+  const ContactField& contacts() const { return Contacts; }
+
   const ClothState& state() const { return State; }
   /// Forces, strains and the summary at the current state.
   const ForceField& forces() const { return Forces; }
@@ -83,6 +93,9 @@ private:
   double semiImplicitStep(double target);
   /// Kinetic energy and fastest speed in Summary from the current velocities.
   void updateKinematics();
+  /// After the positions of a step of h moved (before the forces there): the
+  /// obstacle contacts and the self-collision friction.
+  void applyContacts(double h);
 
   ModelParameters Model;
   StepControl Control;
@@ -90,6 +103,8 @@ private:
   ForceField Forces;
   ForceSummary Summary;
   SolverStatistics Solver;
+  ObstacleSet Obstacles;
+  ContactField Contacts;
   double ProposedStep = 0.0; // the semi-implicit step's next try, s (0: MaxTimeStep)
   SemiImplicitWorkspace Implicit;
   LeapfrogWorkspace Verlet;

@@ -37,11 +37,14 @@ void validate(const SceneParameters& scene)
 {
   validateGrid(ClothGrid{ scene.nx, scene.ny, scene.spacing });
   if (scene.kind != SceneKind::Hanging && scene.kind != SceneKind::Cantilever &&
-    scene.kind != SceneKind::Wave && !isKesTest(scene.kind))
+    scene.kind != SceneKind::Wave && !isKesTest(scene.kind) && !isDrape(scene.kind))
   {
     throw std::invalid_argument("Scene must be 0 (hanging cloth), 1 (cantilever strip), 2 (wave to plane), "
-                                "3 (KES bending, weft), 4 (KES bending, warp) or 5 (KES shear)");
+                                "3 (KES bending, weft), 4 (KES bending, warp), 5 (KES shear), "
+                                "6 (drape over a sphere), 7 (drape over a table), 8 (Cusick drape test) or "
+                                "9 (horizontal sheet)");
   }
+  requirePositive("ObstacleRadius", scene.obstacleRadius, true);
   requirePositive("waveLength", scene.waveLength, true);
   requirePositive("waveAmplitude", scene.waveAmplitude, true);
   if (scene.kind == SceneKind::Cantilever && scene.nx < 4)
@@ -82,6 +85,23 @@ void validate(const ModelParameters& model)
   requirePositive("ViscousDamping", model.viscousDamping, true);
   requirePositive("C3", model.c3, true);
   requireFinite("Wind", model.wind, "m/s");
+  validate(model.contact);
+}
+
+void validate(const ContactParameters& contact)
+{
+  requirePositive("Thickness", contact.thickness);
+  requirePositive("Friction (static)", contact.staticFriction, true);
+  requirePositive("Friction (kinetic)", contact.kineticFriction, true);
+  if (contact.kineticFriction > contact.staticFriction)
+  {
+    throw std::invalid_argument("Friction: the kinetic coefficient (" + describe(contact.kineticFriction) +
+      ") must not exceed the static one (" + describe(contact.staticFriction) + ")");
+  }
+  if (!(contact.restitution >= 0.0 && contact.restitution <= 1.0))
+  {
+    throw std::invalid_argument("Restitution must be in [0, 1] (got " + describe(contact.restitution) + ")");
+  }
 }
 
 const char* integratorName(Integrator integrator)

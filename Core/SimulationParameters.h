@@ -27,8 +27,23 @@ enum class SceneKind
   // sheared, through the instrument's cycle.
   KesBendingWeft = 3,
   KesBendingWarp = 4,
-  KesShear = 5
+  KesShear = 5,
+  // Drapes over obstacles the scene brings (DrapeScene.h): a free horizontal
+  // sheet dropped onto a sphere or a round table, and the Cusick drape test.
+  SphereDrape = 6,
+  TableDrape = 7,
+  Cusick = 8,
+  // A free horizontal sheet with no obstacle of its own, for the obstacles a
+  // front end supplies (the ParaView Obstacles input).
+  Sheet = 9
 };
+
+/// True for the drape scenes (DrapeScene.h), whose obstacles come with the scene.
+inline bool isDrape(SceneKind kind)
+{
+  return kind == SceneKind::SphereDrape || kind == SceneKind::TableDrape || kind == SceneKind::Cusick ||
+    kind == SceneKind::Sheet;
+}
 
 /// True for the virtual KES test scenes.
 inline bool isKesTest(SceneKind kind)
@@ -45,6 +60,24 @@ struct SceneParameters
   Pinning pinning = Pinning::TopCorners; // hanging scene only
   double waveLength = 0.0;     // wave scene, m; 0 = half the sheet's length
   double waveAmplitude = 0.0;  // wave scene, m; 0 = a tenth of the wavelength
+  // ObstacleRadius: the sphere's or the table's radius in the drape scenes, m;
+  // 0 = a quarter (sphere) or 0.3 (table) of the sheet's width. The Cusick
+  // scene uses the standard's 9 cm support disc.
+  double obstacleRadius = 0.0;
+};
+
+/// Contact with obstacles and with the cloth itself (section 3.4, "Collision
+/// forces"; ObstacleContact.h, SelfCollision.h).
+struct ContactParameters
+{
+  // Thickness, m: particles are kept this far from obstacle surfaces, and two
+  // non-neighbouring particles closer than this repel with the energy R of
+  // eq. 6 (the rest distance sigma replaced by the thickness).
+  double thickness = 0.005;
+  double staticFriction = 0.3;  // Friction[0], Coulomb mu_s (dimensionless, >= 0)
+  double kineticFriction = 0.25; // Friction[1], Coulomb mu_k (>= 0, <= mu_s)
+  double restitution = 0.0;     // Restitution, normal velocity kept on impact, [0, 1]
+  bool selfCollision = false;   // SelfCollision
 };
 
 struct ModelParameters
@@ -76,6 +109,7 @@ struct ModelParameters
   double viscousDamping = 0.0;
   double c3 = 0.0;               // C3, air resistance coefficient (eq. 21), kg/m^3; 0 = vacuum
   Vec3 wind{ 0.0, 0.0, 0.0 };    // Wind, velocity of the air, m/s
+  ContactParameters contact;
 };
 
 /// The time integrators of section 3.5 (Integrator property).
@@ -118,6 +152,7 @@ const char* linearSolverName(LinearSolver solver);
 void validate(const SceneParameters& scene);
 void validate(const ModelParameters& model);
 void validate(const StepControl& control);
+void validate(const ContactParameters& contact);
 
 /// Throws std::invalid_argument unless value is finite and > 0 (or >= 0 when
 /// zeroAllowed); the message is "<name> must be ... (got <value>)".

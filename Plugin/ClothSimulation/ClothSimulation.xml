@@ -13,8 +13,33 @@
         field data SimulationTime, StepCount, TimeStep, KineticEnergy, PotentialEnergy,
         StretchEnergy, BendingEnergy, ShearEnergy, GravityEnergy, MaxStrain and the fabric in
         use (kBending, dBending, kShear, dShear in KES units after M and F, ArealDensityUsed
-        in kg/m^2).
+        in kg/m^2). Contact: the point array Contact (1 where the particle touched an
+        obstacle in the last step) and, with obstacles, ObstacleDistance (m, signed: below
+        0 inside), with ContactCount and MinObstacleDistance in the field data.
       </Documentation>
+
+      <InputProperty name="Obstacles" command="AddInputConnection" clean_command="RemoveAllInputs"
+        multiple_input="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type" optional="1">
+          <DataType value="vtkPolyData" />
+          <DataType value="vtkCompositeDataSet" />
+        </DataTypeDomain>
+        <Documentation>
+          Optional obstacles the cloth collides with: any polygonal surfaces from the
+          pipeline (a Sphere, a Box, a Cylinder, a Plane, an STL, OBJ or VTP mesh read in
+          ParaView, or a multiblock of them). Connect one with Edit, Change Input, or in
+          Python ClothSimulation(Obstacles=[sphere]). The cloth is kept Thickness away from
+          their surfaces (the exact nearest point on the triangles; a closed surface has
+          an inside, an open one is kept away from on both sides) with Coulomb Friction.
+          Obstacles that move (an animated Transform upstream, a time series) are followed:
+          the input is updated at every output time the simulation passes and its points
+          move linearly in between. Editing an obstacle restarts the simulation.
+        </Documentation>
+      </InputProperty>
 
       <OutputPort name="Cloth" index="0" />
       <OutputPort name="KES Loop" index="1" />
@@ -28,6 +53,10 @@
           <Entry value="3" text="KES Bending Test (Weft)" />
           <Entry value="4" text="KES Bending Test (Warp)" />
           <Entry value="5" text="KES Shear Test" />
+          <Entry value="6" text="Drape Over Sphere" />
+          <Entry value="7" text="Drape Over Table" />
+          <Entry value="8" text="Cusick Drape Test" />
+          <Entry value="9" text="Horizontal Sheet" />
         </EnumerationDomain>
         <Documentation>
           Hanging Cloth: the cloth hangs in the x-z plane (z up) from its top row, pinned as
@@ -54,7 +83,20 @@
           between 0.5 and 1.5 /cm and width at 1 /cm, averaged over both sides), or G, 2HG
           and 2HG5 (shear; slope between 0.5 and 5 degrees, widths at 0.5 and 5 degrees),
           and the imposed Deformation (1/cm or degrees). Gravity, C3 and Viscous Damping
-          are not part of the test.
+          are not part of the test. Drape Over Sphere and Drape Over Table: a free sheet in
+          the x-y plane one Thickness above a sphere centred at the origin, or a round table
+          top (2 cm thick, top face at z = 0), of Obstacle Radius; it falls and drapes.
+          Cusick Drape Test (BS 5058, ISO 9073-9): a circular specimen 30 cm across, cut
+          from a square grid of Resolution[0] x Resolution[0] particles (Spacing is not
+          used), clamped over its central 18 cm on the support disc; its overhang falls
+          into folds. The field data adds DrapeCoefficient DC = (S - Sd) / (Sf - Sd) (S
+          the area of the drape's shadow on the x-y plane, Sd the disc's, Sf the flat
+          specimen's), DrapeNodes (the number of folds around the outline) and
+          ProjectedArea S (m^2). Add a Cylinder source (radius 0.09, axis along z) to see
+          the disc; it is part of the scene, not an input. Horizontal Sheet: a free sheet
+          flat in the x-y plane at z = 0, centred on the z axis, with no obstacle of its
+          own: connect one (a Sphere with its centre below, say at 0 0 -0.3) to the
+          Obstacles input and press Play.
         </Documentation>
       </IntVectorProperty>
 
@@ -358,6 +400,59 @@
         </Hints>
       </DoubleVectorProperty>
 
+      <DoubleVectorProperty name="Thickness" command="SetThickness"
+        number_of_elements="1" default_values="0.005">
+        <DoubleRangeDomain name="range" min="0.0001" max="0.1" />
+        <Documentation>
+          Cloth thickness for contact, in m (greater than 0): particles are kept this far
+          from obstacle surfaces, and two particles of the cloth that are not grid
+          neighbours repel (Self Collision) once they are closer than this, with the
+          energy R = C0 ((h - r) / r)^5 of eq. 6 (h the thickness). Self-collision acts
+          between particles, so a thickness well below Spacing lets a fold slip between
+          them.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="Friction" command="SetFriction"
+        number_of_elements="2" default_values="0.3 0.25">
+        <DoubleRangeDomain name="range" min="0 0" max="2 2" />
+        <Documentation>
+          Coulomb friction coefficients (static, kinetic), dimensionless, at least 0 and
+          kinetic not above static, for contact with obstacles and between layers of the
+          cloth. A particle in contact sticks while its tangential velocity is within
+          static x the normal impulse and otherwise slides losing kinetic x it: a cloth on
+          a plane tilted by less than atan(static) stays put.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="Restitution" command="SetRestitution"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          Share of the normal velocity a particle keeps, reversed, when it hits an obstacle,
+          in [0, 1] (0: cloth does not bounce).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="SelfCollision" label="Self Collision" command="SetSelfCollision"
+        number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Keep the cloth from passing through itself: non-neighbouring particles closer
+          than Thickness repel (found with a spatial hash, cost linear in the particles),
+          with Friction between the layers. The field data adds SelfContactPairs.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="ObstacleRadius" label="Obstacle Radius" command="SetObstacleRadius"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="100" />
+        <Documentation>
+          Drape Over Sphere and Drape Over Table: the radius of the sphere or of the table
+          top, in m (0: a quarter, or 0.3, of the sheet's width).
+        </Documentation>
+      </DoubleVectorProperty>
+
       <DoubleVectorProperty name="Duration" command="SetDuration"
         number_of_elements="1" default_values="2">
         <DoubleRangeDomain name="range" min="0.001" max="1000" />
@@ -451,6 +546,13 @@
         <Property name="Gravity" />
         <Property name="C3" />
         <Property name="Wind" />
+      </PropertyGroup>
+      <PropertyGroup label="Contact">
+        <Property name="Thickness" />
+        <Property name="Friction" />
+        <Property name="Restitution" />
+        <Property name="SelfCollision" />
+        <Property name="ObstacleRadius" />
       </PropertyGroup>
       <PropertyGroup label="Time">
         <Property name="Integrator" />

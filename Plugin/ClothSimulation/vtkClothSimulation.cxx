@@ -5,12 +5,16 @@
 #include "vtkClothSimulation.h"
 
 #include "CantileverScene.h"
+#include "DrapeMeasure.h"
+#include "DrapeScene.h"
 #include "KesLoopFit.h"
 #include "KesUnits.h"
 #include "Parameterization.h"
 #include "Simulation.h"
+#include "TriangleMeshObstacle.h"
 #include "VirtualKesTest.h"
 #include "WaveScene.h"
+#include "vtkClothObstacleInput.h"
 #include "vtkClothSimulationParameters.h"
 
 #include "vtkCellArray.h"
@@ -32,6 +36,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -39,10 +45,20 @@
 
 struct vtkClothSimulation::vtkInternals
 {
+  /// One surface of the Obstacles input as the simulation knows it.
+  struct ObstacleTrack
+  {
+    std::shared_ptr<cloth::TriangleMeshObstacle> mesh;
+    cloth::ObstacleMesh input; // its points and triangles at the simulation's time
+  };
+
   std::unique_ptr<cloth::Simulation> Simulation;
   std::unique_ptr<cloth::VirtualKesTest> KesTest; // the KES scenes instead
   std::optional<cloth::KesLoopFit> LoopFit; // a .csv MaterialFile's fit
   vtkTimeStamp BuildTime; // when Simulation or KesTest was built from the properties
+  vtkTimeStamp InputsChanged; // the last RequestInformation: something upstream changed
+  std::vector<ObstacleTrack> Obstacles;
+  double FetchTime = 0.0; // the time the Obstacles input was last asked for, s
 
   /// After a successful rebuild: the loop fit it used (points > 0), and when.
   void Rebuilt(const cloth::KesLoopFit& fit)
@@ -124,7 +140,11 @@ void fillOutput(const cloth::ClothState& s, const cloth::ForceField& f, const cl
         static_cast<vtkIdType>(s.grid.index(i, j + 1)),
         static_cast<vtkIdType>(s.grid.index(i + 1, j + 1)),
         static_cast<vtkIdType>(s.grid.index(i + 1, j)) };
-      quads->InsertNextCell(4, quad);
+      // A cut specimen's cells: those with all four corners in it.
+      if (s.isPresent(quad[0]) && s.isPresent(quad[1]) && s.isPresent(quad[2]) && s.isPresent(quad[3]))
+      {
+        quads->InsertNextCell(4, quad);
+      }
     }
   }
   output->SetPoints(points);
@@ -196,6 +216,55 @@ void fillOutput(const cloth::ClothState& s, const cloth::ForceField& f, const cl
     addScalar(fd, "TipAngle", angle * 180.0 / vtkMath::Pi());
     addScalar(fd, "BendingLength", cloth::peirceBendingLength((s.grid.nx - 2) * s.grid.spacing, angle));
     addScalar(fd, "ExpectedBendingLength", cloth::expectedBendingLength(model));
+  }
+}
+
+/// Contacts with the obstacles and with the cloth itself, and the drape test's
+/// readings.
+void addContactReport(const cloth::Simulation& sim, int scene, vtkPolyData* output)
+{
+  const cloth::ClothState& s = sim.state();
+  const vtkIdType n = static_cast<vtkIdType>(s.size());
+  vtkNew<vtkUnsignedCharArray> contact;
+  contact->SetName("Contact");
+  contact->SetNumberOfTuples(n);
+  const cloth::ContactField& contacts = sim.contacts();
+  for (vtkIdType p = 0; p < n; ++p)
+  {
+    contact->SetValue(p, contacts.contact.size() == s.size() ? contacts.contact[p] : 0);
+  }
+  output->GetPointData()->AddArray(contact);
+  vtkFieldData* fd = output->GetFieldData();
+  addScalar(fd, "ContactCount", contacts.contacts);
+  if (!sim.obstacles().empty())
+  {
+    const std::vector<double> distance = cloth::obstacleDistances(s, sim.obstacles());
+    vtkNew<vtkDoubleArray> distanceArray;
+    distanceArray->SetName("ObstacleDistance");
+    distanceArray->SetNumberOfTuples(n);
+    double smallest = std::numeric_limits<double>::infinity();
+    for (vtkIdType p = 0; p < n; ++p)
+    {
+      distanceArray->SetValue(p, distance[p]);
+      if (s.isPresent(p) && !s.pinned[p])
+      {
+        smallest = std::min(smallest, distance[p]);
+      }
+    }
+    output->GetPointData()->AddArray(distanceArray);
+    addScalar(fd, "MinObstacleDistance", smallest);
+  }
+  if (sim.model().contact.selfCollision)
+  {
+    addScalar(fd, "SelfContactPairs", sim.forces().self.pairs);
+  }
+  if (scene == vtkClothSimulation::SCENE_CUSICK)
+  {
+    const cloth::DrapeReading drape =
+      cloth::measureDrape(s, cloth::CusickSupportRadius, cloth::CusickSpecimenRadius);
+    addScalar(fd, "DrapeCoefficient", drape.coefficient);
+    addScalar(fd, "DrapeNodes", drape.nodes);
+    addScalar(fd, "ProjectedArea", drape.projectedArea);
   }
 }
 
@@ -285,6 +354,11 @@ vtkClothSimulation::vtkClothSimulation()
   , SolverTolerance(1e-6)
   , SolverMaxIterations(500)
   , MaxStrainChange(0.01)
+  , Thickness(0.005)
+  , Friction{ 0.3, 0.25 }
+  , Restitution(0.0)
+  , SelfCollision(0)
+  , ObstacleRadius(0.0)
   , Duration(2.0)
   , OutputInterval(0.04)
   , CFL(0.5)
@@ -293,8 +367,18 @@ vtkClothSimulation::vtkClothSimulation()
   , StepsComputed(0)
   , Internals(new vtkInternals)
 {
-  this->SetNumberOfInputPorts(0);
+  this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(2);
+}
+
+int vtkClothSimulation::FillInputPortInformation(int, vtkInformation* info)
+{
+  // Any data object: RequestData names what is not a surface, which says more
+  // than the executive's type check would.
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  info->Set(vtkAlgorithm::INPUT_IS_REPEATABLE(), 1);
+  return 1;
 }
 
 int vtkClothSimulation::FillOutputPortInformation(int port, vtkInformation* info)
@@ -378,12 +462,172 @@ int vtkClothSimulation::RequestInformation(
     outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), static_cast<int>(times.size()));
     outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
   }
+  // Run again only when something upstream or here was modified (not on a new
+  // time): an edited obstacle restarts the simulation like a property does.
+  this->Internals->InputsChanged.Modified();
   return 1;
 }
 
-int vtkClothSimulation::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+namespace
 {
+/// The time asked of either output port (a chart may ask for the loop alone), s.
+double requestedTime(vtkInformationVector* outputVector)
+{
+  for (int port = 0; port < 2; ++port)
+  {
+    vtkInformation* info = outputVector->GetInformationObject(port);
+    if (info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+    {
+      return info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+    }
+  }
+  return 0.0;
+}
+} // namespace
+
+bool vtkClothSimulation::NeedsRebuild(double time)
+{
+  const vtkInternals& internals = *this->Internals;
+  return !internals.Simulation || this->GetMTime() > internals.BuildTime ||
+    internals.InputsChanged > internals.BuildTime || time < internals.Simulation->state().time;
+}
+
+int vtkClothSimulation::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // With obstacles the simulation walks through the output times one by one
+  // (CONTINUE_EXECUTING, see RequestData), asking for the obstacles at each, so
+  // that a moving obstacle is followed whatever time the animation jumps to.
+  const int connections = inputVector[0]->GetNumberOfInformationObjects();
+  double time = requestedTime(outputVector);
+  if (!std::isfinite(time) || connections == 0 || !(this->OutputInterval > 0.0))
+  {
+    return 1;
+  }
+  time = std::max(0.0, std::min(time, this->Duration));
+  double fetch = time;
+  if (this->NeedsRebuild(time))
+  {
+    fetch = 0.0;
+  }
+  else
+  {
+    const double now = this->Internals->Simulation->state().time;
+    const double next =
+      (std::floor(now / this->OutputInterval * (1.0 + 1e-12)) + 1.0) * this->OutputInterval;
+    fetch = time > now ? std::min(time, next) : time;
+  }
+  this->Internals->FetchTime = fetch;
+  for (int c = 0; c < connections; ++c)
+  {
+    inputVector[0]->GetInformationObject(c)->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), fetch);
+  }
+  return 1;
+}
+
+bool vtkClothSimulation::UpdateObstacles(
+  cloth::Simulation& sim, vtkInformationVector* inputs, bool fresh, double time)
+{
+  vtkInternals& internals = *this->Internals;
+  std::vector<cloth::ObstacleMesh> meshes;
+  int empty = 0;
+  try
+  {
+    for (int c = 0; c < inputs->GetNumberOfInformationObjects(); ++c)
+    {
+      std::vector<cloth::ObstacleMesh> more =
+        cloth::obstacleMeshes(vtkDataObject::GetData(inputs->GetInformationObject(c)), c, empty);
+      meshes.insert(meshes.end(), more.begin(), more.end());
+    }
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return false;
+  }
+  if (fresh && empty > 0)
+  {
+    vtkWarningMacro(<< empty << " of the Obstacles inputs are empty (no points) and are ignored");
+  }
+
+  // The same surfaces (points and triangles counted alike) move; anything else
+  // replaces the obstacles.
+  bool same = !fresh && meshes.size() == internals.Obstacles.size();
+  for (std::size_t k = 0; same && k < meshes.size(); ++k)
+  {
+    const cloth::ObstacleMesh& before = internals.Obstacles[k].input;
+    same = meshes[k].vertices.size() == before.vertices.size() && meshes[k].triangles == before.triangles;
+  }
+  const double now = sim.state().time;
+  if (same)
+  {
+    for (std::size_t k = 0; k < meshes.size(); ++k)
+    {
+      vtkInternals::ObstacleTrack& track = internals.Obstacles[k];
+      const bool moved = std::memcmp(meshes[k].vertices.data(), track.input.vertices.data(),
+                           meshes[k].vertices.size() * sizeof(cloth::Vec3)) != 0;
+      if (moved && time > now)
+      {
+        track.mesh->setMotion(now, track.input.vertices, time, meshes[k].vertices);
+        track.input = std::move(meshes[k]);
+      }
+      else if (moved)
+      {
+        same = false; // moved without time passing: a new obstacle
+      }
+    }
+    if (same)
+    {
+      return true;
+    }
+  }
+
+  std::vector<vtkInternals::ObstacleTrack> tracks;
+  cloth::ObstacleSet obstacles = cloth::drapeObstacles(cloth::sceneParameters(this));
+  int dropped = 0;
+  try
+  {
+    for (std::size_t k = 0; k < meshes.size(); ++k)
+    {
+      auto mesh = std::make_shared<cloth::TriangleMeshObstacle>(meshes[k].vertices, meshes[k].triangles);
+      dropped += mesh->droppedTriangles();
+      obstacles.push_back(mesh);
+      tracks.push_back({ mesh, std::move(meshes[k]) });
+    }
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< "Obstacles: " << e.what());
+    return false;
+  }
+  if (dropped > 0)
+  {
+    vtkWarningMacro(<< "Obstacles: " << dropped << " degenerate (zero-area) triangles are ignored");
+  }
+  cloth::StartPlacement placement;
+  try
+  {
+    placement = sim.setObstacles(std::move(obstacles));
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return false;
+  }
+  if (placement.moved > 0)
+  {
+    vtkWarningMacro(<< placement.moved << " cloth particles were closer than Thickness (" << this->Thickness
+                    << " m) to an obstacle at t = " << now << " s, the deepest " << -placement.deepest
+                    << " m inside its surface; they were moved out to Thickness from it");
+  }
+  internals.Obstacles = std::move(tracks);
+  return true;
+}
+
+int vtkClothSimulation::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkPolyData* output = vtkPolyData::GetData(outInfo);
   vtkInformation* loopInfo = outputVector->GetInformationObject(1);
@@ -414,18 +658,26 @@ int vtkClothSimulation::RequestData(
   }
 
   vtkInternals& internals = *this->Internals;
-  const bool stale = !internals.Simulation || this->GetMTime() > internals.BuildTime;
-  if (stale || time < internals.Simulation->state().time)
+  // With obstacles this pass goes only as far as the time the input was
+  // updated to (RequestUpdateExtent), then asks to be run again.
+  vtkInformationVector* obstacleInputs = inputVector[0];
+  const bool withObstacles = obstacleInputs->GetNumberOfInformationObjects() > 0;
+  const double target = withObstacles ? std::min(time, internals.FetchTime) : time;
+  if (this->NeedsRebuild(target))
   {
     try
     {
       // Built aside and swapped in only when valid: a bad value (or material
-      // file) leaves the cached simulation as it was.
+      // file, or obstacle) leaves the cached simulation as it was.
       const cloth::SceneParameters scene = cloth::sceneParameters(this);
       cloth::KesLoopFit fit; // points stays 0 unless a loop was fitted
       const cloth::ModelParameters model = cloth::modelParameters(this, &fit);
       const cloth::StepControl control = cloth::stepControl(this);
       auto rebuilt = std::make_unique<cloth::Simulation>(scene, model, control);
+      if (withObstacles && !this->UpdateObstacles(*rebuilt, obstacleInputs, true, target))
+      {
+        return 0;
+      }
       internals.Simulation = std::move(rebuilt);
       internals.KesTest.reset();
       internals.Rebuilt(fit);
@@ -436,12 +688,16 @@ int vtkClothSimulation::RequestData(
       return 0;
     }
   }
+  else if (withObstacles && !this->UpdateObstacles(*internals.Simulation, obstacleInputs, false, target))
+  {
+    return 0;
+  }
 
   cloth::Simulation& sim = *internals.Simulation;
   const long long stepsBefore = sim.state().stepCount;
   try
   {
-    sim.advanceTo(time, [this](double fraction) {
+    sim.advanceTo(target, [this](double fraction) {
       this->UpdateProgress(fraction);
       return !this->GetAbortExecute();
     });
@@ -455,7 +711,12 @@ int vtkClothSimulation::RequestData(
   this->StepsComputed += sim.state().stepCount - stepsBefore;
 
   fillOutput(sim.state(), sim.forces(), sim.summary(), sim.model(), this->Scene, output);
+  addContactReport(sim, this->Scene, output);
   addIntegratorReport(sim, output->GetFieldData());
+  if (target < time)
+  {
+    request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
+  }
   this->AddLoopFit(output);
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), sim.state().time);
   loop->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), sim.state().time);
@@ -537,6 +798,11 @@ void vtkClothSimulation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SolverTolerance: " << this->SolverTolerance << "\n";
   os << indent << "SolverMaxIterations: " << this->SolverMaxIterations << "\n";
   os << indent << "MaxStrainChange: " << this->MaxStrainChange << "\n";
+  os << indent << "Thickness: " << this->Thickness << " m\n";
+  os << indent << "Friction: " << this->Friction[0] << " " << this->Friction[1] << "\n";
+  os << indent << "Restitution: " << this->Restitution << "\n";
+  os << indent << "SelfCollision: " << this->SelfCollision << "\n";
+  os << indent << "ObstacleRadius: " << this->ObstacleRadius << " m\n";
   os << indent << "Duration: " << this->Duration << " s\n";
   os << indent << "OutputInterval: " << this->OutputInterval << " s\n";
   os << indent << "CFL: " << this->CFL << "\n";

@@ -21,6 +21,17 @@
  * Output port 1: the loop of the virtual KES test scenes, a vtkTable (empty for
  * the other scenes).
  *
+ * Input port 0 (optional, repeatable): Obstacles, any polygonal surfaces
+ * (vtkPolyData, or composite data of them) the cloth collides with, kept a
+ * Thickness away with Coulomb Friction. They are followed in time: the input is
+ * updated at every output time the simulation passes, and each obstacle's
+ * points move linearly in between. The output then adds the point arrays
+ * Contact (1 where the particle touched an obstacle in the last step) and
+ * ObstacleDistance (signed distance to the nearest obstacle surface, m) and the
+ * field data ContactCount and MinObstacleDistance (m); with SelfCollision,
+ * SelfContactPairs. Points outside a cut specimen (the Cusick disc) are in the
+ * points but in no cell.
+ *
  * Parameter values are checked when the pipeline executes, not in the setters:
  * a NaN, negative or out-of-range value gives an error naming the property and an
  * empty output, and the cached simulation is left as it was.
@@ -32,6 +43,10 @@
 #include "vtkPolyDataAlgorithm.h"
 
 class vtkTable;
+namespace cloth
+{
+class Simulation;
+}
 
 class VTKCLOTHSIMULATION_EXPORT vtkClothSimulation : public vtkPolyDataAlgorithm
 {
@@ -48,7 +63,11 @@ public:
     SCENE_WAVE = 2,       // a free sheet released from a sine wave (Figures 11, 14)
     SCENE_KES_BENDING_WEFT = 3, // virtual KES-FB2 pure bending test of the weft yarns
     SCENE_KES_BENDING_WARP = 4, // the same for the warp yarns
-    SCENE_KES_SHEAR = 5         // virtual KES-FB1 shear test
+    SCENE_KES_SHEAR = 5,        // virtual KES-FB1 shear test
+    SCENE_SPHERE_DRAPE = 6,     // a free sheet dropped onto a sphere
+    SCENE_TABLE_DRAPE = 7,      // a free sheet dropped onto a round table
+    SCENE_CUSICK = 8,           // the Cusick drape test (30 cm specimen, 18 cm disc)
+    SCENE_SHEET = 9             // a free horizontal sheet for the Obstacles input
   };
 
   /// Pinning choices (values of the Pinning property).
@@ -101,6 +120,15 @@ public:
   /// field data adds the KES reading of the loop (B and 2HB, or G, 2HG and
   /// 2HG5, KES units; NaN until the cycle is complete) and the imposed
   /// Deformation (1/cm or degrees). For the other scenes port 1 is empty.
+  /// SCENE_SPHERE_DRAPE / SCENE_TABLE_DRAPE: a free horizontal sheet one
+  /// Thickness above a sphere (centre at the origin) or a round table top (top
+  /// face at z = 0) of ObstacleRadius; SCENE_CUSICK: the Cusick drape test
+  /// (Core/DrapeScene.h), a 30 cm disc cut from Resolution[0] x Resolution[0]
+  /// particles, clamped over the central 18 cm, for which the output adds
+  /// DrapeCoefficient, DrapeNodes and ProjectedArea (m^2; Core/DrapeMeasure.h).
+  /// These scenes bring their own obstacle, in addition to any on the
+  /// Obstacles input. SCENE_SHEET: the free sheet flat at z = 0, centred on
+  /// the z axis, with no obstacle of its own: drop it on the Obstacles input.
   vtkSetMacro(Scene, int);
   vtkGetMacro(Scene, int);
   ///@}
@@ -246,6 +274,29 @@ public:
   ///@}
 
   ///@{
+  /// Contact (Core/ObstacleContact.h, Core/SelfCollision.h). Thickness: the
+  /// distance particles keep from obstacle surfaces and below which two
+  /// non-neighbouring particles repel, m (> 0; default 0.005). Friction: the
+  /// Coulomb coefficients (static, kinetic), >= 0 with kinetic <= static
+  /// (default 0.3, 0.25). Restitution: the share of the normal velocity kept
+  /// on impact, [0, 1] (default 0). SelfCollision: repulsion between the
+  /// cloth's own non-neighbouring particles (default off). ObstacleRadius: the
+  /// sphere's or the table's radius of the drape scenes, m (>= 0; 0 = a
+  /// quarter or 0.3 of the sheet's width).
+  vtkSetMacro(Thickness, double);
+  vtkGetMacro(Thickness, double);
+  vtkSetVector2Macro(Friction, double);
+  vtkGetVector2Macro(Friction, double);
+  vtkSetMacro(Restitution, double);
+  vtkGetMacro(Restitution, double);
+  vtkSetMacro(SelfCollision, vtkTypeBool);
+  vtkGetMacro(SelfCollision, vtkTypeBool);
+  vtkBooleanMacro(SelfCollision, vtkTypeBool);
+  vtkSetMacro(ObstacleRadius, double);
+  vtkGetMacro(ObstacleRadius, double);
+  ///@}
+
+  ///@{
   /// Simulated time span advertised to the animation, s (> 0). Default 2.
   vtkSetMacro(Duration, double);
   vtkGetMacro(Duration, double);
@@ -284,7 +335,9 @@ protected:
   vtkClothSimulation();
   ~vtkClothSimulation() override;
 
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -312,6 +365,11 @@ protected:
   double SolverTolerance;
   int SolverMaxIterations;
   double MaxStrainChange;
+  double Thickness;
+  double Friction[2];
+  double Restitution;
+  vtkTypeBool SelfCollision;
+  double ObstacleRadius;
   double Duration;
   double OutputInterval;
   double CFL;
@@ -324,6 +382,13 @@ private:
   void operator=(const vtkClothSimulation&) = delete;
 
   bool CheckTimeProperties();
+  /// True when the cached simulation must be rebuilt from t = 0 to give `time`.
+  bool NeedsRebuild(double time);
+  /// The obstacles on the input (at `time`, s, the time it was updated to)
+  /// into `sim`: moving the known ones from the simulation's time to `time`, or
+  /// replacing them all when `fresh` or when they changed shape; false after
+  /// an error.
+  bool UpdateObstacles(cloth::Simulation& sim, vtkInformationVector* inputs, bool fresh, double time);
   /// Builds (when stale or asked for an earlier time) and advances the KES
   /// test of a KES scene; false after an error.
   bool RunKesTest(double time, vtkPolyData* output, vtkTable* loop);

@@ -23,6 +23,7 @@ SceneParameters sceneParameters(vtkClothSimulation* source)
   scene.ny = source->GetResolution()[1];
   scene.spacing = source->GetSpacing();
   scene.pinning = static_cast<Pinning>(source->GetPinning());
+  scene.obstacleRadius = source->GetObstacleRadius();
   return scene;
 }
 
@@ -54,6 +55,11 @@ ModelParameters modelParameters(vtkClothSimulation* source, KesLoopFit* loopFit)
   model.c3 = source->GetC3();
   const double* w = source->GetWind();
   model.wind = Vec3{ w[0], w[1], w[2] };
+  model.contact.thickness = source->GetThickness();
+  model.contact.staticFriction = source->GetFriction()[0];
+  model.contact.kineticFriction = source->GetFriction()[1];
+  model.contact.restitution = source->GetRestitution();
+  model.contact.selfCollision = source->GetSelfCollision() != 0;
 
   const std::string file = source->GetMaterialFile() ? source->GetMaterialFile() : "";
   const bool loop = isLoopFile(file);

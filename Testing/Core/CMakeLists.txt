@@ -8,14 +8,17 @@ add_executable(ClothCoreTests
   TestBendingHysteresis.cxx
   TestCantilever.cxx
   TestClothGrid.cxx
+  TestDrape.cxx
   TestForceAssembly.cxx
   TestForceJacobian.cxx
   TestHangingCloth.cxx
   TestIntegrators.cxx
   TestKesLoopFit.cxx
   TestMaterial.cxx
+  TestObstacles.cxx
   TestParameterization.cxx
   TestParameters.cxx
+  TestSelfCollision.cxx
   TestShearForce.cxx
   TestShearHysteresis.cxx
   TestStretchForce.cxx

@@ -5,6 +5,10 @@ target_link_libraries(TestClothSimulationPipeline PRIVATE ClothSimulation::vtkCl
 target_compile_definitions(TestClothSimulationPipeline PRIVATE "CLOTH_DATA_DIR=\"${CMAKE_SOURCE_DIR}/Data\"")
 add_test(NAME Plugin.ClothSimulationPipeline COMMAND TestClothSimulationPipeline)
 
+add_executable(TestClothObstaclePipeline TestClothObstaclePipeline.cxx)
+target_link_libraries(TestClothObstaclePipeline PRIVATE ClothSimulation::vtkClothSimulation)
+add_test(NAME Plugin.ClothObstaclePipeline COMMAND TestClothObstaclePipeline)
+
 add_executable(TestClothSimulationImage TestClothSimulationImage.cxx)
 target_link_libraries(TestClothSimulationImage PRIVATE
   ClothSimulation::vtkClothSimulation

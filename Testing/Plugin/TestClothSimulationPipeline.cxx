@@ -22,59 +22,12 @@
 #include <string>
 #include <vector>
 
+#include "PipelineTestSupport.h"
+
+using namespace pipeline_test;
+
 namespace
 {
-
-int failures = 0;
-
-#define CHECK(condition, message)                                                                  \
-  do                                                                                               \
-  {                                                                                                \
-    if (!(condition))                                                                              \
-    {                                                                                              \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": " << message << " [" #condition "]\n";       \
-      ++failures;                                                                                  \
-    }                                                                                              \
-  } while (false)
-
-double field(vtkClothSimulation* source, const char* name)
-{
-  vtkDataArray* a = source->GetOutput()->GetFieldData()->GetArray(name);
-  return a ? a->GetTuple1(0) : std::numeric_limits<double>::quiet_NaN();
-}
-
-/// Collects the error messages a source emits from the moment it is attached.
-class ErrorLog
-{
-public:
-  explicit ErrorLog(vtkObject* source)
-  {
-    this->Observer->SetCallback(&ErrorLog::Callback);
-    this->Observer->SetClientData(this);
-    source->AddObserver(vtkCommand::ErrorEvent, this->Observer);
-  }
-
-  bool contains(const std::string& text) const
-  {
-    for (const std::string& m : this->Messages)
-    {
-      if (m.find(text) != std::string::npos)
-      {
-        return true;
-      }
-    }
-    return false;
-  }
-
-private:
-  static void Callback(vtkObject*, unsigned long, void* clientData, void* callData)
-  {
-    static_cast<ErrorLog*>(clientData)->Messages.emplace_back(static_cast<const char*>(callData));
-  }
-
-  std::vector<std::string> Messages;
-  vtkNew<vtkCallbackCommand> Observer;
-};
 
 vtkSmartPointer<vtkClothSimulation> smallSource()
 {
@@ -220,7 +173,7 @@ void testBadInput()
     { "M", [](vtkClothSimulation* s, double v) { s->SetM(v); }, true },
     { "F", [](vtkClothSimulation* s, double v) { s->SetF(v); }, true },
     { "ViscousDamping", [](vtkClothSimulation* s, double v) { s->SetViscousDamping(v); }, true },
-    { "Scene", [](vtkClothSimulation* s, double v) { s->SetScene(std::isnan(v) ? 7 : static_cast<int>(v) - 1); }, true },
+    { "Scene", [](vtkClothSimulation* s, double v) { s->SetScene(std::isnan(v) ? 12 : static_cast<int>(v) - 1); }, true },
     { "C3", [](vtkClothSimulation* s, double v) { s->SetC3(v); }, true },
     { "Wind", [](vtkClothSimulation* s, double v) { s->SetWind(std::isnan(v) ? v : INFINITY, 0, 0); }, true },
     { "Duration", [](vtkClothSimulation* s, double v) { s->SetDuration(v); }, false },
@@ -234,6 +187,11 @@ void testBadInput()
     { "SolverTolerance", [](vtkClothSimulation* s, double v) { s->SetSolverTolerance(v); }, false },
     { "SolverMaxIterations", [](vtkClothSimulation* s, double v) { s->SetSolverMaxIterations(std::isnan(v) ? -7 : static_cast<int>(v)); }, false },
     { "MaxStrainChange", [](vtkClothSimulation* s, double v) { s->SetMaxStrainChange(v); }, false },
+    { "Thickness", [](vtkClothSimulation* s, double v) { s->SetThickness(v); }, false },
+    { "Friction (static)", [](vtkClothSimulation* s, double v) { s->SetFriction(v, 0.0); }, true },
+    { "Friction", [](vtkClothSimulation* s, double v) { s->SetFriction(0.3, std::isnan(v) ? v : 0.3 - v); }, true },
+    { "Restitution", [](vtkClothSimulation* s, double v) { s->SetRestitution(std::isnan(v) ? v : 1.0 - 2.0 * v); }, true },
+    { "ObstacleRadius", [](vtkClothSimulation* s, double v) { s->SetObstacleRadius(v); }, true },
   };
   for (const Property& property : properties)
   {

@@ -1,7 +1,7 @@
 # pvpython tests: the plugin as a ParaView user scripts it. Run under xvfb-run -a
 # (the play test renders).
 find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
-foreach (test IN ITEMS TestClothPlay TestClothBadInput TestClothKesLoop TestClothIntegrators)
+foreach (test IN ITEMS TestClothPlay TestClothBadInput TestClothKesLoop TestClothIntegrators TestClothObstacles)
   add_test(NAME Python.${test}
     COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py" "${CLOTH_PLUGIN_LIBRARY}")

@@ -30,7 +30,10 @@ path = os.path.join(folder, "wool-weft-loop.csv")
 SaveData(path, proxy=OutputPort(kes, 1), Precision=10)
 checks.check(os.path.exists(path), "ParaView wrote the loop as CSV")
 
-cloth = ClothSimulation(Resolution=[9, 9], Spacing=0.125, Duration=0.1, OutputInterval=0.1, MaterialFile=path)
+# Obstacles=[]: paraview.simple would connect the active source (the KES
+# specimen) to the new cloth's Obstacles input.
+cloth = ClothSimulation(Obstacles=[], Resolution=[9, 9], Spacing=0.125, Duration=0.1, OutputInterval=0.1,
+                        MaterialFile=path)
 with support.CapturedErrors() as errors:
     cloth.UpdatePipeline(0.0)
     fabric = servermanager.Fetch(cloth).GetFieldData()

@@ -1,0 +1,138 @@
+// Initial states and obstacles of the drape scenes.
+#include "DrapeScene.h"
+
+#include <cmath>
+#include <memory>
+
+namespace cloth
+{
+
+namespace
+{
+constexpr double TableThickness = 0.02; // m
+} // namespace
+
+double drapeObstacleRadius(const SceneParameters& scene)
+{
+  const double width = (scene.nx - 1) * scene.spacing;
+  switch (scene.kind)
+  {
+    case SceneKind::SphereDrape:
+      return scene.obstacleRadius > 0.0 ? scene.obstacleRadius : 0.25 * width;
+    case SceneKind::TableDrape:
+      return scene.obstacleRadius > 0.0 ? scene.obstacleRadius : 0.3 * width;
+    case SceneKind::Cusick:
+      return CusickSupportRadius;
+    default:
+      return 0.0;
+  }
+}
+
+std::vector<double> cutSpecimenMasses(
+  const ClothGrid& g, const std::vector<std::uint8_t>& present, double arealDensity)
+{
+  const double quarterCell = 0.25 * arealDensity * g.spacing * g.spacing;
+  std::vector<double> mass(g.size(), 0.0);
+  for (int i = 0; i + 1 < g.ny; ++i)
+  {
+    for (int j = 0; j + 1 < g.nx; ++j)
+    {
+      const std::size_t corners[4] = { g.index(i, j), g.index(i, j + 1), g.index(i + 1, j), g.index(i + 1, j + 1) };
+      if (present[corners[0]] && present[corners[1]] && present[corners[2]] && present[corners[3]])
+      {
+        for (std::size_t c : corners)
+        {
+          mass[c] += quarterCell;
+        }
+      }
+    }
+  }
+  return mass;
+}
+
+ClothState makeDrapeSheet(const SceneParameters& scene, const ModelParameters& model)
+{
+  validate(scene);
+  validate(model);
+  const bool cusick = scene.kind == SceneKind::Cusick;
+  const int nx = scene.nx;
+  const int ny = cusick ? scene.nx : scene.ny;
+  const double sigma = cusick ? 2.0 * CusickSpecimenRadius / (nx - 1) : scene.spacing;
+  ClothState s = restingState(ClothGrid{ nx, ny, sigma }, model.arealDensity);
+
+  const double radius = drapeObstacleRadius(scene);
+  const double thickness = model.contact.thickness;
+  const double height = scene.kind == SceneKind::SphereDrape ? radius + thickness
+                                                             : (scene.kind == SceneKind::Sheet ? 0.0 : thickness);
+  const double halfX = 0.5 * (nx - 1) * sigma, halfY = 0.5 * (ny - 1) * sigma;
+  for (int i = 0; i < ny; ++i)
+  {
+    for (int j = 0; j < nx; ++j)
+    {
+      const std::size_t p = s.grid.index(i, j);
+      s.x[p] = j * sigma - halfX;
+      s.y[p] = i * sigma - halfY;
+      s.z[p] = height;
+    }
+  }
+  if (!cusick)
+  {
+    return s;
+  }
+
+  // The specimen: the cells whose centre is within the circle, and their
+  // corners. Points outside are held and unconnected.
+  const double r2 = CusickSpecimenRadius * CusickSpecimenRadius;
+  s.present.assign(s.size(), 0);
+  for (int i = 0; i + 1 < ny; ++i)
+  {
+    for (int j = 0; j + 1 < nx; ++j)
+    {
+      const double cx = (j + 0.5) * sigma - halfX, cy = (i + 0.5) * sigma - halfY;
+      if (cx * cx + cy * cy <= r2)
+      {
+        s.present[s.grid.index(i, j)] = s.present[s.grid.index(i, j + 1)] = 1;
+        s.present[s.grid.index(i + 1, j)] = s.present[s.grid.index(i + 1, j + 1)] = 1;
+      }
+    }
+  }
+  s.mass = cutSpecimenMasses(s.grid, s.present, model.arealDensity);
+  const double clamp2 = CusickSupportRadius * CusickSupportRadius;
+  for (std::size_t p = 0; p < s.size(); ++p)
+  {
+    if (!s.present[p])
+    {
+      // Held and unconnected; a nominal mass keeps 1/m finite.
+      s.pinned[p] = 1;
+      s.mass[p] = 0.25 * model.arealDensity * sigma * sigma;
+    }
+    else if (s.x[p] * s.x[p] + s.y[p] * s.y[p] <= clamp2 * (1.0 + 1e-12))
+    {
+      s.pinned[p] = 1; // clamped between the two discs
+    }
+  }
+  return s;
+}
+
+ObstacleSet drapeObstacles(const SceneParameters& scene)
+{
+  ObstacleSet obstacles;
+  const double radius = drapeObstacleRadius(scene);
+  switch (scene.kind)
+  {
+    case SceneKind::SphereDrape:
+      obstacles.push_back(std::make_shared<SphereObstacle>(Vec3{}, radius));
+      break;
+    case SceneKind::TableDrape:
+      obstacles.push_back(std::make_shared<DiscObstacle>(Vec3{}, radius, TableThickness));
+      break;
+    case SceneKind::Cusick:
+      obstacles.push_back(std::make_shared<DiscObstacle>(Vec3{}, radius, TableThickness));
+      break;
+    default:
+      break;
+  }
+  return obstacles;
+}
+
+} // namespace cloth

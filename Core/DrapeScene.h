@@ -1,0 +1,43 @@
+// The drape scenes (DESIGN.md section 3: "drape over a sphere, drape over a
+// table (the Cusick drape test)"). A free sheet lies flat in the x-y plane (z
+// up), centred on the z axis, just above the obstacle the scene brings:
+//   SphereDrape: a ball of ObstacleRadius (default a quarter of the sheet's
+//                width) centred at the origin;
+//   TableDrape:  a round table top (a solid disc 2 cm thick) of ObstacleRadius
+//                (default 0.3 of the sheet's width), top face at z = 0;
+//   Cusick:      the Cusick drape test (BS 5058, ISO 9073-9): a circular
+//                specimen 30 cm across, clamped between two 18 cm discs (the
+//                particles within 9 cm of the centre are held), its overhang
+//                free to fall. The specimen is cut from a square grid of
+//                Resolution[0] x Resolution[0] particles over 30 cm (Spacing is
+//                not used): the cells whose centre lies in the circle;
+//   Sheet:       the sheet alone at z = 0, for obstacles given from outside.
+// Each starts at rest one thickness above its obstacle.
+#pragma once
+
+#include "ClothState.h"
+#include "Obstacle.h"
+#include "SimulationParameters.h"
+
+namespace cloth
+{
+
+/// The Cusick tester's dimensions, m.
+constexpr double CusickSpecimenRadius = 0.15;
+constexpr double CusickSupportRadius = 0.09;
+
+/// The obstacle's radius the scene uses, m.
+double drapeObstacleRadius(const SceneParameters& scene);
+
+/// The sheet at rest above the obstacle; validates both parameter sets first.
+ClothState makeDrapeSheet(const SceneParameters& scene, const ModelParameters& model);
+
+/// The scene's obstacles (empty for a scene that is not a drape).
+ObstacleSet drapeObstacles(const SceneParameters& scene);
+
+/// Masses m = w a of a grid with some points cut away (ClothState::present):
+/// each point carries a quarter of every cell around it whose four corners are
+/// present, so the masses sum to w times the specimen's area.
+std::vector<double> cutSpecimenMasses(const ClothGrid& grid, const std::vector<std::uint8_t>& present, double arealDensity);
+
+} // namespace cloth
