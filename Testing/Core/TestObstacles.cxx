@@ -366,3 +366,22 @@ TEST(Obstacles, ContactParametersAreValidated)
   c.restitution = 1.5;
   EXPECT_THROW(validate(c), std::invalid_argument);
 }
+
+TEST(Obstacles, ClothDropsOntoTheRoundTableAndHangsOverItsEdge)
+{
+  SceneParameters scene;
+  scene.kind = SceneKind::TableDrape;
+  scene.nx = scene.ny = 17;
+  scene.spacing = 1.0 / 32; // a 0.5 m sheet on a table of radius 0.15 m
+  const ModelParameters model = dropModel();
+  Simulation sim(scene, model, StepControl{});
+  for (int frame = 1; frame <= 15; ++frame)
+  {
+    sim.advanceTo(0.1 * frame);
+    const std::vector<double> d = obstacleDistances(sim.state(), sim.obstacles());
+    ASSERT_GE(*std::min_element(d.begin(), d.end()), 0.9 * model.contact.thickness) << "t = " << sim.state().time;
+  }
+  const ClothState& s = sim.state();
+  EXPECT_NEAR(s.z[s.grid.index(8, 8)], model.contact.thickness, 1e-4); // lying on the top
+  EXPECT_LT(s.z[s.grid.index(0, 0)], -0.05);                           // the corners hang over the edge
+}

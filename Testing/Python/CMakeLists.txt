@@ -92,3 +92,10 @@ add_test(NAME Apps.ClothsimFitLoop
   COMMAND clothsim --fit-loop "${CMAKE_SOURCE_DIR}/Data/materials/cotton-bending-loop.csv")
 set_tests_properties(Apps.ClothsimFitLoop PROPERTIES PASS_REGULAR_EXPRESSION
   "\"kind\": \"bending\".*\"B_gf_cm2_per_cm\": 0\\.2(000|[0-9]*e-)?[0-9]*, .*\"2HB_gf_cm_per_cm\": 0\\.(2|19999)[0-9]*")
+
+# The Cusick drape test headless: it prints the drape coefficient and nodes.
+add_test(NAME Apps.ClothsimCusick
+  COMMAND clothsim --scene cusick --resolution 21 21 --preset wool --integrator semi-implicit-euler
+    --max-dt 0.01 --duration 1 --output-interval 0.5 --no-output --quiet)
+set_tests_properties(Apps.ClothsimCusick PROPERTIES
+  PASS_REGULAR_EXPRESSION "Cusick drape coefficient DC = 0\\.[0-9]+, [1-9][0-9]* nodes.*\"drape_coefficient\": 0\\.")
