@@ -221,45 +221,14 @@ Options parse(int argc, char* argv[], vtkClothSimulation* source)
     else if (a == "--scene")
     {
       options.scene = value(a);
-      if (options.scene == "hanging")
-      {
-        source->SetScene(vtkClothSimulation::SCENE_HANGING);
-      }
-      else if (options.scene == "wave")
-      {
-        source->SetScene(vtkClothSimulation::SCENE_WAVE);
-      }
-      else if (options.scene == "kes-bending-weft")
-      {
-        source->SetScene(vtkClothSimulation::SCENE_KES_BENDING_WEFT);
-      }
-      else if (options.scene == "kes-bending-warp")
-      {
-        source->SetScene(vtkClothSimulation::SCENE_KES_BENDING_WARP);
-      }
-      else if (options.scene == "kes-shear")
-      {
-        source->SetScene(vtkClothSimulation::SCENE_KES_SHEAR);
-      }
-      else if (options.scene == "sphere-drape")
-      {
-        source->SetScene(vtkClothSimulation::SCENE_SPHERE_DRAPE);
-      }
-      else if (options.scene == "table-drape")
-      {
-        source->SetScene(vtkClothSimulation::SCENE_TABLE_DRAPE);
-      }
-      else if (options.scene == "cusick")
-      {
-        source->SetScene(vtkClothSimulation::SCENE_CUSICK);
-      }
-
-      else if (options.scene != "cantilever")
-      {
-        throw UsageError("unknown scene '" + options.scene +
-          "' (available: hanging, wave, cantilever, kes-bending-weft, kes-bending-warp, kes-shear, "
-          "sphere-drape, table-drape, cusick)");
-      }
+      const std::pair<const char*, int> scenes[] = { { "hanging", vtkClothSimulation::SCENE_HANGING },
+        { "wave", vtkClothSimulation::SCENE_WAVE }, { "cantilever", vtkClothSimulation::SCENE_CANTILEVER },
+        { "kes-bending-weft", vtkClothSimulation::SCENE_KES_BENDING_WEFT },
+        { "kes-bending-warp", vtkClothSimulation::SCENE_KES_BENDING_WARP },
+        { "kes-shear", vtkClothSimulation::SCENE_KES_SHEAR },
+        { "sphere-drape", vtkClothSimulation::SCENE_SPHERE_DRAPE },
+        { "table-drape", vtkClothSimulation::SCENE_TABLE_DRAPE }, { "cusick", vtkClothSimulation::SCENE_CUSICK } };
+      source->SetScene(namedChoice(a, options.scene, scenes));
     }
     else if (a == "--resolution")
     {

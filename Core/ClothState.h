@@ -43,6 +43,26 @@ struct ClothState
   bool linked(std::size_t p, std::size_t q) const { return present.empty() || (present[p] && present[q]); }
 };
 
+/// Calls visit(corners) for each cell of the cloth: the grid cells whose four
+/// corners are present, corners (i, j), (i, j + 1), (i + 1, j + 1), (i + 1, j)
+/// as a const std::size_t[4] (counter-clockwise seen from the grid's normal).
+template <class Visit>
+void forEachCell(const ClothState& s, Visit&& visit)
+{
+  const ClothGrid& g = s.grid;
+  for (int i = 0; i + 1 < g.ny; ++i)
+  {
+    for (int j = 0; j + 1 < g.nx; ++j)
+    {
+      const std::size_t c[4] = { g.index(i, j), g.index(i, j + 1), g.index(i + 1, j + 1), g.index(i + 1, j) };
+      if (s.isPresent(c[0]) && s.isPresent(c[1]) && s.isPresent(c[2]) && s.isPresent(c[3]))
+      {
+        visit(c);
+      }
+    }
+  }
+}
+
 /// A state on `grid` with every particle at the origin, at rest and free, and
 /// the masses of section 3.4 for the areal density (kg/m^2): what each scene
 /// builder starts from before placing and pinning the particles.

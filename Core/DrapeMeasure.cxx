@@ -11,24 +11,6 @@ namespace
 {
 constexpr double Pi = 3.14159265358979323846;
 
-/// The cells of the cloth (all four corners present) as their corner indices.
-template <class Visit>
-void forEachCell(const ClothState& s, Visit&& visit)
-{
-  const ClothGrid& g = s.grid;
-  for (int i = 0; i + 1 < g.ny; ++i)
-  {
-    for (int j = 0; j + 1 < g.nx; ++j)
-    {
-      const std::size_t c[4] = { g.index(i, j), g.index(i, j + 1), g.index(i + 1, j + 1), g.index(i + 1, j) };
-      if (s.isPresent(c[0]) && s.isPresent(c[1]) && s.isPresent(c[2]) && s.isPresent(c[3]))
-      {
-        visit(c);
-      }
-    }
-  }
-}
-
 /// A coverage image of the x-y plane.
 struct Shadow
 {

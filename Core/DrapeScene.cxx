@@ -28,25 +28,16 @@ double drapeObstacleRadius(const SceneParameters& scene)
   }
 }
 
-std::vector<double> cutSpecimenMasses(
-  const ClothGrid& g, const std::vector<std::uint8_t>& present, double arealDensity)
+std::vector<double> cutSpecimenMasses(const ClothState& s, double arealDensity)
 {
-  const double quarterCell = 0.25 * arealDensity * g.spacing * g.spacing;
-  std::vector<double> mass(g.size(), 0.0);
-  for (int i = 0; i + 1 < g.ny; ++i)
-  {
-    for (int j = 0; j + 1 < g.nx; ++j)
+  const double quarterCell = 0.25 * arealDensity * s.grid.spacing * s.grid.spacing;
+  std::vector<double> mass(s.size(), 0.0);
+  forEachCell(s, [&](const std::size_t* corners) {
+    for (int k = 0; k < 4; ++k)
     {
-      const std::size_t corners[4] = { g.index(i, j), g.index(i, j + 1), g.index(i + 1, j), g.index(i + 1, j + 1) };
-      if (present[corners[0]] && present[corners[1]] && present[corners[2]] && present[corners[3]])
-      {
-        for (std::size_t c : corners)
-        {
-          mass[c] += quarterCell;
-        }
-      }
+      mass[corners[k]] += quarterCell;
     }
-  }
+  });
   return mass;
 }
 
@@ -96,7 +87,7 @@ ClothState makeDrapeSheet(const SceneParameters& scene, const ModelParameters& m
       }
     }
   }
-  s.mass = cutSpecimenMasses(s.grid, s.present, model.arealDensity);
+  s.mass = cutSpecimenMasses(s, model.arealDensity);
   const double clamp2 = CusickSupportRadius * CusickSupportRadius;
   for (std::size_t p = 0; p < s.size(); ++p)
   {

@@ -36,8 +36,8 @@ ClothState makeDrapeSheet(const SceneParameters& scene, const ModelParameters& m
 ObstacleSet drapeObstacles(const SceneParameters& scene);
 
 /// Masses m = w a of a grid with some points cut away (ClothState::present):
-/// each point carries a quarter of every cell around it whose four corners are
-/// present, so the masses sum to w times the specimen's area.
-std::vector<double> cutSpecimenMasses(const ClothGrid& grid, const std::vector<std::uint8_t>& present, double arealDensity);
+/// each point carries a quarter of every cell of the cloth it is a corner of
+/// (forEachCell), so the masses sum to w times the specimen's area.
+std::vector<double> cutSpecimenMasses(const ClothState& state, double arealDensity);
 
 } // namespace cloth

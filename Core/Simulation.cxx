@@ -77,7 +77,8 @@ Simulation::Simulation(
 {
   if (isDrape(scene.kind))
   {
-    setObstacles(drapeObstacles(scene));
+    SceneObstacles = drapeObstacles(scene);
+    setObstacles({});
   }
 }
 
@@ -105,9 +106,14 @@ void Simulation::evaluateForces(double predictionStep, bool start)
   Summary = advanceHysteresisAndComputeForces(State, Model, predictionStep, Forces, start);
 }
 
+bool Simulation::healthy() const
+{
+  return Summary.finite && Summary.strainMax < DivergedStrain;
+}
+
 void Simulation::checkHealthy(const char* when) const
 {
-  if (!Summary.finite || !(Summary.strainMax < DivergedStrain))
+  if (!healthy())
   {
     std::ostringstream msg;
     msg << "simulation diverged " << when << " at t = " << State.time << " s (step "
@@ -245,14 +251,19 @@ double Simulation::semiImplicitStep(double target)
   }
 }
 
-StartPlacement Simulation::setObstacles(ObstacleSet obstacles)
+StartPlacement Simulation::setObstacles(const ObstacleSet& added)
 {
-  for (const auto& obstacle : obstacles)
+  ObstacleSet obstacles = SceneObstacles;
+  for (const auto& obstacle : added)
   {
     if (!obstacle)
     {
       throw std::invalid_argument("an obstacle is missing (null)");
     }
+    obstacles.push_back(obstacle);
+  }
+  for (const auto& obstacle : obstacles)
+  {
     obstacle->moveTo(State.time);
   }
   ClothState before = State;
@@ -263,8 +274,9 @@ StartPlacement Simulation::setObstacles(ObstacleSet obstacles)
     const ForceField forcesBefore = Forces;
     const ForceSummary summaryBefore = Summary;
     evaluateForces(Control.maxStep, State.stepCount == 0);
-    if (!Summary.finite || !(Summary.strainMax < DivergedStrain))
+    if (!healthy())
     {
+      const double strain = Summary.strainMax;
       State = std::move(before);
       Contacts = std::move(contactsBefore);
       Forces = forcesBefore;
@@ -272,7 +284,7 @@ StartPlacement Simulation::setObstacles(ObstacleSet obstacles)
       std::ostringstream msg;
       msg << placement.moved << " cloth particles start inside an obstacle or closer than Thickness to it "
           << "(the deepest " << -placement.deepest << " m inside); moving them out to its surface would "
-          << "stretch a yarn segment to strain " << Summary.strainMax
+          << "stretch a yarn segment to strain " << strain
           << ". Place the cloth outside the obstacle (or the obstacle away from the cloth)";
       throw SimulationError(msg.str());
     }

@@ -62,11 +62,14 @@ public:
   };
   const SolverStatistics& solverStatistics() const { return Solver; }
 
-  /// The obstacles the cloth collides with (ObstacleContact.h), replacing any
-  /// before; the caller may move them between calls (Obstacle::moveTo is called
-  /// at every step's end time). Free particles that are closer than the
-  /// thickness now, or inside, are moved out to it; the result says how many.
-  StartPlacement setObstacles(ObstacleSet obstacles);
+  /// The obstacles the cloth collides with (ObstacleContact.h): the scene's
+  /// own (a drape scene's sphere, table or disc) and `added`, which replaces
+  /// any added before. The caller may move them between calls
+  /// (Obstacle::moveTo is called at every step's end time). Free particles that
+  /// are closer than the thickness now, or inside, are moved out to it; the
+  /// result says how many. When that would tear the cloth, SimulationError and
+  /// nothing changes.
+  StartPlacement setObstacles(const ObstacleSet& added);
   const ObstacleSet& obstacles() const { return Obstacles; }
   /// Which particles touched an obstacle in the last step.
   const ContactField& contacts() const { return Contacts; }
@@ -86,6 +89,8 @@ private:
   /// Forces at the current positions, the hysteresis branches advanced to them
   /// (started at 0 with `start`).
   void evaluateForces(double predictionStep, bool start);
+  /// No NaN, and no segment past DivergedStrain, at the current forces.
+  bool healthy() const;
   void checkHealthy(const char* when) const;
   /// Advances positions and velocities by an explicit method; returns h.
   double explicitStep(double target);
@@ -103,7 +108,8 @@ private:
   ForceField Forces;
   ForceSummary Summary;
   SolverStatistics Solver;
-  ObstacleSet Obstacles;
+  ObstacleSet SceneObstacles; // the scene's own (DrapeScene.h)
+  ObstacleSet Obstacles;      // those and the ones added (setObstacles)
   ContactField Contacts;
   double ProposedStep = 0.0; // the semi-implicit step's next try, s (0: MaxTimeStep)
   SemiImplicitWorkspace Implicit;

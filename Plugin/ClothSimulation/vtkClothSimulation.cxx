@@ -132,21 +132,12 @@ void fillOutput(const cloth::ClothState& s, const cloth::ForceField& f, const cl
   const int ny = s.grid.ny;
   vtkNew<vtkCellArray> quads;
   quads->AllocateExact((nx - 1) * (ny - 1), 4 * (nx - 1) * (ny - 1));
-  for (int i = 0; i + 1 < ny; ++i)
-  {
-    for (int j = 0; j + 1 < nx; ++j)
-    {
-      const vtkIdType quad[4] = { static_cast<vtkIdType>(s.grid.index(i, j)),
-        static_cast<vtkIdType>(s.grid.index(i, j + 1)),
-        static_cast<vtkIdType>(s.grid.index(i + 1, j + 1)),
-        static_cast<vtkIdType>(s.grid.index(i + 1, j)) };
-      // A cut specimen's cells: those with all four corners in it.
-      if (s.isPresent(quad[0]) && s.isPresent(quad[1]) && s.isPresent(quad[2]) && s.isPresent(quad[3]))
-      {
-        quads->InsertNextCell(4, quad);
-      }
-    }
-  }
+  // A cut specimen has only the cells with all four corners in it.
+  cloth::forEachCell(s, [&](const std::size_t* corners) {
+    const vtkIdType quad[4] = { static_cast<vtkIdType>(corners[0]), static_cast<vtkIdType>(corners[1]),
+      static_cast<vtkIdType>(corners[2]), static_cast<vtkIdType>(corners[3]) };
+    quads->InsertNextCell(4, quad);
+  });
   output->SetPoints(points);
   output->SetPolys(quads);
 
@@ -559,31 +550,38 @@ bool vtkClothSimulation::UpdateObstacles(
     same = meshes[k].vertices.size() == before.vertices.size() && meshes[k].triangles == before.triangles;
   }
   const double now = sim.state().time;
+  auto moved = [&](std::size_t k) {
+    return std::memcmp(meshes[k].vertices.data(), internals.Obstacles[k].input.vertices.data(),
+             meshes[k].vertices.size() * sizeof(cloth::Vec3)) != 0;
+  };
+  for (std::size_t k = 0; same && k < meshes.size(); ++k)
+  {
+    same = !(moved(k) && !(time > now)); // moved without time passing: a new obstacle
+  }
   if (same)
   {
-    for (std::size_t k = 0; k < meshes.size(); ++k)
+    try
     {
-      vtkInternals::ObstacleTrack& track = internals.Obstacles[k];
-      const bool moved = std::memcmp(meshes[k].vertices.data(), track.input.vertices.data(),
-                           meshes[k].vertices.size() * sizeof(cloth::Vec3)) != 0;
-      if (moved && time > now)
+      for (std::size_t k = 0; k < meshes.size(); ++k)
       {
-        track.mesh->setMotion(now, track.input.vertices, time, meshes[k].vertices);
-        track.input = std::move(meshes[k]);
-      }
-      else if (moved)
-      {
-        same = false; // moved without time passing: a new obstacle
+        if (moved(k))
+        {
+          vtkInternals::ObstacleTrack& track = internals.Obstacles[k];
+          track.mesh->setMotion(now, track.input.vertices, time, meshes[k].vertices);
+          track.input = std::move(meshes[k]);
+        }
       }
     }
-    if (same)
+    catch (const std::exception& e)
     {
-      return true;
+      vtkErrorMacro(<< "Obstacles: " << e.what());
+      return false;
     }
+    return true;
   }
 
   std::vector<vtkInternals::ObstacleTrack> tracks;
-  cloth::ObstacleSet obstacles = cloth::drapeObstacles(cloth::sceneParameters(this));
+  cloth::ObstacleSet obstacles; // added to the scene's own by the simulation
   int dropped = 0;
   try
   {
@@ -636,16 +634,7 @@ int vtkClothSimulation::RequestData(
   {
     return 0;
   }
-  // The time asked of either port (a chart may ask for the loop alone).
-  double time = 0.0;
-  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
-  {
-    time = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-  }
-  else if (loopInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
-  {
-    time = loopInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-  }
+  double time = requestedTime(outputVector);
   if (!std::isfinite(time))
   {
     vtkErrorMacro(<< "requested time is not a finite number");

@@ -7,6 +7,7 @@
 #include "Material.h"
 #include "MaterialPresets.h"
 #include "Simulation.h"
+#include "TestUtilities.h"
 
 #include <gtest/gtest.h>
 
@@ -99,12 +100,7 @@ TEST(Drape, CutSpecimenForcesAreMinusTheGradientOfItsEnergy)
   ForceField f;
   computeForces(s, model, 0.0, f);
   auto energyAt = [&](std::size_t p, int axis, double delta) {
-    ClothState moved = s;
-    std::vector<double>* coordinate[3] = { &moved.x, &moved.y, &moved.z };
-    (*coordinate[axis])[p] += delta;
-    ForceField scratch;
-    const ForceSummary e = computeForces(moved, model, 0.0, scratch);
-    return e.stretchEnergy + e.bendingEnergy + e.shearEnergy;
+    return fixtures::internalEnergyMoved(s, model, p, axis, delta);
   };
   double largest = 0.0;
   Vec3 net;

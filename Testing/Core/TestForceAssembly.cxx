@@ -30,12 +30,7 @@ TEST(ForceAssembly, GridForceIsMinusGradientOfTotalEnergy)
   computeForces(s, model, 0.0, f);
 
   auto energyAt = [&](std::size_t p, int axis, double delta) {
-    ClothState moved = s;
-    std::vector<double>* coord[3] = { &moved.x, &moved.y, &moved.z };
-    (*coord[axis])[p] += delta;
-    ForceField scratch;
-    const ForceSummary e = computeForces(moved, model, 0.0, scratch);
-    return e.stretchEnergy + e.bendingEnergy + e.shearEnergy;
+    return fixtures::internalEnergyMoved(s, model, p, axis, delta);
   };
   // Fourth-order central differences; the energy is a sum over all segments, so
   // round-off bounds the absolute accuracy: compare against the largest force.

@@ -51,6 +51,20 @@ inline void randomizeVelocities(ClothState& s, double amplitude, unsigned seed)
   }
 }
 
+/// The internal energy (stretch, bending and shear), J, of s with particle p
+/// moved by delta (m) along axis 0, 1 or 2 (x, y, z): for the force-gradient
+/// tests.
+inline double internalEnergyMoved(
+  const ClothState& s, const ModelParameters& model, std::size_t p, int axis, double delta)
+{
+  ClothState moved = s;
+  std::vector<double>* coordinate[3] = { &moved.x, &moved.y, &moved.z };
+  (*coordinate[axis])[p] += delta;
+  ForceField scratch;
+  const ForceSummary e = computeForces(moved, model, 0.0, scratch);
+  return e.stretchEnergy + e.bendingEnergy + e.shearEnergy;
+}
+
 /// Only internal forces: no gravity.
 inline ModelParameters internalOnly(double c0)
 {
