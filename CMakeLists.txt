@@ -16,7 +16,7 @@ endif ()
 include(GNUInstallDirs)
 include(CTest)
 
-find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Threads REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 
 add_subdirectory(Core)

@@ -9,6 +9,7 @@
 #include "KesLoopFit.h"
 #include "KesUnits.h"
 #include "MaterialPresets.h"
+#include "Parallel.h"
 #include "TextParsing.h"
 
 #include "vtkCallbackCommand.h"
@@ -21,8 +22,6 @@
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkXMLPVDWriter.h"
-
-#include <omp.h>
 
 #include <algorithm>
 #include <chrono>
@@ -673,9 +672,9 @@ int main(int argc, char* argv[])
   }
   if (options.threads > 0)
   {
-    omp_set_num_threads(options.threads);
+    cloth::setThreadCount(options.threads);
   }
-  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  const int threads = options.threads > 0 ? options.threads : cloth::threadCount();
   if (options.scene == "cantilever")
   {
     return runCantilever(options, source, threads);

@@ -8,11 +8,11 @@
 // - ObstacleContactPass: resolveObstacleContacts of ObstacleContact.h for a
 //   sheet lying on a 1280-triangle sphere mesh.
 #include "ObstacleContact.h"
+#include "Parallel.h"
 #include "SelfCollision.h"
 #include "TestMeshes.h"
 
 #include <benchmark/benchmark.h>
-#include <omp.h>
 
 #include <cmath>
 
@@ -30,7 +30,7 @@ void reportPerParticle(benchmark::State& state, std::size_t particles)
 void SelfCollisionPass(benchmark::State& state)
 {
   const int n = static_cast<int>(state.range(0));
-  omp_set_num_threads(static_cast<int>(state.range(1)));
+  cloth::setThreadCount(static_cast<int>(state.range(1)));
   const double sigma = 1.0 / (n - 1);
   ClothState s = restingState(ClothGrid{ n, n, sigma }, 0.2);
   ModelParameters model;
@@ -61,7 +61,7 @@ void SelfCollisionPass(benchmark::State& state)
 void ObstacleContactPass(benchmark::State& state)
 {
   const int n = static_cast<int>(state.range(0));
-  omp_set_num_threads(static_cast<int>(state.range(1)));
+  cloth::setThreadCount(static_cast<int>(state.range(1)));
   // A 1280-triangle icosphere of radius 0.3 under a 1 m sheet draped on it.
   ObstacleSet obstacles = { std::make_shared<TriangleMeshObstacle>(fixtures::icosphere(Vec3{}, 0.3, 3)) };
   const double sigma = 1.0 / (n - 1);

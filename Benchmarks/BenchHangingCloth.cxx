@@ -13,10 +13,10 @@
 //   semi-implicit step. One iteration is one run; the 1 s explicit runs of the
 //   finer grids take from minutes to hours.
 #include "MaterialPresets.h"
+#include "Parallel.h"
 #include "Simulation.h"
 
 #include <benchmark/benchmark.h>
-#include <omp.h>
 
 using namespace cloth;
 
@@ -55,7 +55,7 @@ void runHangingCloth(benchmark::State& state, const ModelParameters& model)
 {
   const int n = static_cast<int>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
-  omp_set_num_threads(threads);
+  cloth::setThreadCount(threads);
 
   Simulation sim(hangingScene(n), model, StepControl{});
   sim.advanceTo(0.05);
@@ -102,7 +102,7 @@ void HangingClothCotton(benchmark::State& state)
 {
   const int n = static_cast<int>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
-  omp_set_num_threads(threads);
+  cloth::setThreadCount(threads);
   const SceneParameters scene = hangingScene(n);
   const ModelParameters model = cotton();
   StepControl control;

@@ -1,4 +1,4 @@
-# ClothCore: the simulator, plain C++17 + Eigen + OpenMP. No VTK or ParaView here.
+# ClothCore: the simulator, plain C++17 + Eigen + threads (Parallel.h). No VTK or ParaView here.
 
 # The shipped material files, embedded for the Material presets
 # (MaterialPresets.h); editing one re-runs the configure step.
@@ -13,6 +13,7 @@ configure_file(MaterialPresetText.cxx.in "${CMAKE_CURRENT_BINARY_DIR}/MaterialPr
 
 add_library(ClothCore
   AdaptiveTimeStep.cxx
+  BlockStencilMatrix.cxx
   CantileverScene.cxx
   CantileverTest.cxx
   ClothGrid.cxx
@@ -24,13 +25,18 @@ add_library(ClothCore
   ForceJacobian.cxx
   HangingScene.cxx
   HysteresisState.cxx
+  IncrementalPotential.cxx
   KesLoopFit.cxx
   Leapfrog.cxx
   LinearSolve.cxx
   Material.cxx
   MaterialPresets.cxx
+  Multigrid.cxx
+  NewtonImplicitEuler.cxx
   Obstacle.cxx
+  ObstacleBarrier.cxx
   ObstacleContact.cxx
+  Parallel.cxx
   Parameterization.cxx
   RungeKutta4.cxx
   SelfCollision.cxx
@@ -43,7 +49,7 @@ add_library(ClothCore
   VirtualKesTest.cxx
   WaveScene.cxx)
 target_include_directories(ClothCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(ClothCore PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(ClothCore PUBLIC Eigen3::Eigen PRIVATE Threads::Threads)
 # -fno-math-errno: nothing reads errno, and without it every sqrt carries a
 # library-call fallback that keeps the force loops from being inlined tightly.
 target_compile_options(ClothCore PRIVATE -Wall -Wextra -fno-math-errno)

@@ -1,5 +1,7 @@
-// Explicit (symplectic) Euler update, eq. 25, OpenMP-parallel over particles.
+// Explicit (symplectic) Euler update, eq. 25, parallel over particles (Parallel.h).
 #include "ExplicitEuler.h"
+
+#include "Parallel.h"
 
 namespace cloth
 {
@@ -19,9 +21,7 @@ void explicitEulerStep(ClothState& s, const ForceField& f, double h)
   const double* fy = f.fy.data();
   const double* fz = f.fz.data();
 
-#pragma omp parallel for simd schedule(static)
-  for (long long p = 0; p < n; ++p)
-  {
+  parallelFor(0, n, [&](long long p) {
     // free = 1 for a free particle, 0 for a pinned one: branch-free so the loop
     // vectorises; a pinned particle's velocity stays exactly 0 and x += 0.
     const double free = pinned[p] ? 0.0 : 1.0;
@@ -32,7 +32,7 @@ void explicitEulerStep(ClothState& s, const ForceField& f, double h)
     x[p] += h * vx[p];
     y[p] += h * vy[p];
     z[p] += h * vz[p];
-  }
+  }, ParticleGrain);
 }
 
 } // namespace cloth

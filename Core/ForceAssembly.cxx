@@ -1,4 +1,4 @@
-// Gather-style force assembly over the particle grid, OpenMP-parallel over rows,
+// Gather-style force assembly over the particle grid, parallel over rows (Parallel.h),
 // in three passes that each write only their own particle's memory:
 //   0. every particle evaluates its east and north stretch segments (eq. 18, with
 //      the section 4.1 damping): unit vector, length, tension, stiffness;
@@ -17,8 +17,9 @@
 #include "BendingForce.h"
 #include "BendingHysteresis.h"
 #include "HysteresisState.h"
-#include "ShearHysteresis.h"
+#include "Parallel.h"
 #include "ShearForce.h"
+#include "ShearHysteresis.h"
 #include "StretchDamping.h"
 #include "StretchForce.h"
 
@@ -139,9 +140,8 @@ ForceSummary assemble(const ClothState& s, const ModelParameters& model, double 
   std::vector<RowAccumulator> rows(static_cast<std::size_t>(ny));
 
   // Pass 0: the east and north segment of every particle.
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < ny; ++i)
-  {
+  parallelFor(0, ny, [&](long long rowIndex) {
+    const int i = static_cast<int>(rowIndex);
     RowAccumulator& acc = rows[static_cast<std::size_t>(i)];
     for (int j = 0; j < nx; ++j)
     {
@@ -181,7 +181,7 @@ ForceSummary assemble(const ClothState& s, const ModelParameters& model, double 
         segment(1, p + row);
       }
     }
-  }
+  });
 
   // The four arms of particle p; inverseLength 0 where the grid (or the cut
   // specimen) has none.
@@ -211,9 +211,8 @@ ForceSummary assemble(const ClothState& s, const ModelParameters& model, double 
   if (structural)
   {
     const bool start = hysteresis.start;
-#pragma omp parallel for schedule(static)
-    for (int i = 0; i < ny; ++i)
-    {
+    parallelFor(0, ny, [&](long long rowIndex) {
+    const int i = static_cast<int>(rowIndex);
       RowAccumulator& acc = rows[static_cast<std::size_t>(i)];
       for (int j = 0; j < nx; ++j)
       {
@@ -343,7 +342,7 @@ ForceSummary assemble(const ClothState& s, const ModelParameters& model, double 
         weftCurvatureOut[p] = weftCurvature;
         warpCurvatureOut[p] = warpCurvature;
       }
-    }
+    });
   }
   else
   {
@@ -353,9 +352,8 @@ ForceSummary assemble(const ClothState& s, const ModelParameters& model, double 
   }
 
   // Pass 2: everything on each particle.
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < ny; ++i)
-  {
+  parallelFor(0, ny, [&](long long rowIndex) {
+    const int i = static_cast<int>(rowIndex);
     RowAccumulator acc = rows[static_cast<std::size_t>(i)]; // passes 0 and 1
     for (int j = 0; j < nx; ++j)
     {
@@ -463,7 +461,7 @@ ForceSummary assemble(const ClothState& s, const ModelParameters& model, double 
       }
     }
     rows[static_cast<std::size_t>(i)] = acc;
-  }
+  });
 
   ForceSummary summary;
   summary.strainMax = -1.0;

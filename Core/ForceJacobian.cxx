@@ -8,7 +8,9 @@
 #include "ForceJacobian.h"
 
 #include "AirResistance.h"
+#include "ArmHessians.h"
 #include "ArmPair.h"
+#include "Parallel.h"
 #include "ShearForce.h"
 #include "StretchDamping.h"
 #include "StretchForce.h"
@@ -26,88 +28,6 @@ namespace
 
 using Mat3 = Eigen::Matrix3d;
 using Eigen::Vector3d;
-
-Vector3d toEigen(const Vec3& v)
-{
-  return { v.x, v.y, v.z };
-}
-
-/// I - e e^T: the projection across a unit vector.
-Mat3 across(const Vector3d& e)
-{
-  return Mat3::Identity() - e * e.transpose();
-}
-
-/// Hessian (1/m^2) of w.e(x) in the arm end x, e = (x - centre)/|x - centre|
-/// the unit arm, w held: -(1/l)(g e^T + e g^T + (w.e)/l P), g = P w / l.
-Mat3 unitDotHessian(const Vector3d& e, double inverseLength, const Vector3d& w)
-{
-  const double we = w.dot(e);
-  const Vector3d g = inverseLength * (w - we * e);
-  return -inverseLength * (g * e.transpose() + e * g.transpose() + (we * inverseLength) * across(e));
-}
-
-/// The arms of one term in Eigen form, with the gradient of their cosine.
-struct Arms
-{
-  Vector3d e1, e2;
-  double inverseL1, inverseL2, cosine;
-  Mat3 across1, across2;
-  Vector3d g1, g2; // d(e1.e2)/da, d(e1.e2)/db, 1/m
-
-  Arms(const Vec3& u1, double il1, const Vec3& u2, double il2)
-    : e1(toEigen(u1))
-    , e2(toEigen(u2))
-    , inverseL1(il1)
-    , inverseL2(il2)
-    , cosine(e1.dot(e2))
-    , across1(across(e1))
-    , across2(across(e2))
-    , g1(il1 * (e2 - cosine * e1))
-    , g2(il2 * (e1 - cosine * e2))
-  {
-  }
-};
-
-void addScaled(ArmEndBlocks& out, double s, const ArmEndBlocks& in)
-{
-  out.aa += s * in.aa;
-  out.ab += s * in.ab;
-  out.ba += s * in.ba;
-  out.bb += s * in.bb;
-}
-
-ArmEndBlocks outer(const Vector3d& g1, const Vector3d& g2)
-{
-  ArmEndBlocks b;
-  b.aa = g1 * g1.transpose();
-  b.ab = g1 * g2.transpose();
-  b.ba = g2 * g1.transpose();
-  b.bb = g2 * g2.transpose();
-  return b;
-}
-
-/// Hessian of e1.e2 in the two arm ends, 1/m^2.
-ArmEndBlocks cosineHessian(const Arms& arms)
-{
-  ArmEndBlocks b;
-  b.aa = unitDotHessian(arms.e1, arms.inverseL1, arms.e2);
-  b.bb = unitDotHessian(arms.e2, arms.inverseL2, arms.e1);
-  b.ab = (arms.inverseL1 * arms.inverseL2) * (arms.across1 * arms.across2);
-  b.ba = b.ab.transpose();
-  return b;
-}
-
-/// J^T J for J = d(e1 + e2)/d(ends) = [P1 / l1, P2 / l2], 1/m^2.
-ArmEndBlocks bendVectorGaussNewton(const Arms& arms)
-{
-  ArmEndBlocks b;
-  b.aa = (arms.inverseL1 * arms.inverseL1) * arms.across1;
-  b.bb = (arms.inverseL2 * arms.inverseL2) * arms.across2;
-  b.ab = (arms.inverseL1 * arms.inverseL2) * (arms.across1 * arms.across2);
-  b.ba = b.ab.transpose();
-  return b;
-}
 
 /// Writes 3 x 3 blocks into the rows of one matrix.
 struct BlockWriter
@@ -181,26 +101,6 @@ double branchTangent(double s, double direction, double transition)
 }
 
 } // namespace
-
-int ForceJacobian::stencilIndex(int di, int dj)
-{
-  // (di + 2, dj + 2) on a 5 x 5 square, -1 off the stencil; built from
-  // StencilOffsets, so the two cannot disagree.
-  static const std::array<int, 25> table = [] {
-    std::array<int, 25> t;
-    t.fill(-1);
-    for (int k = 0; k < StencilSize; ++k)
-    {
-      t[static_cast<std::size_t>(5 * (StencilOffsets[k][0] + 2) + (StencilOffsets[k][1] + 2))] = k;
-    }
-    return t;
-  }();
-  if (di < -2 || di > 2 || dj < -2 || dj > 2)
-  {
-    return -1;
-  }
-  return table[static_cast<std::size_t>(5 * (di + 2) + (dj + 2))];
-}
 
 void prepareJacobianPattern(const ClothGrid& grid, ForceJacobian& out)
 {
@@ -477,14 +377,14 @@ void assembleForceJacobian(const ClothState& s, const ModelParameters& model, co
 
   for (int colour = 0; colour < 3; ++colour)
   {
-#pragma omp parallel for schedule(static)
-    for (int i = colour; i < ny; i += 3)
-    {
+    const long long rows = (ny - colour + 2) / 3; // rows colour, colour + 3, ...
+    parallelFor(0, rows, [&](long long k) {
+      const int i = colour + 3 * static_cast<int>(k);
       for (int j = 0; j < nx; ++j)
       {
         centredOn(i, j);
       }
-    }
+    });
   }
 }
 

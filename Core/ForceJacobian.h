@@ -42,8 +42,10 @@
 //               self-collision out.
 #pragma once
 
+#include "ArmHessians.h"
 #include "ClothState.h"
 #include "ForceAssembly.h"
+#include "GridStencil.h"
 #include "SimulationParameters.h"
 
 #include <Eigen/Core>
@@ -62,13 +64,6 @@ enum class JacobianForm
   Definite
 };
 
-/// Stencil slots: offset (di, dj) of a particle's block columns from it; slot
-/// StencilSize - 1 - k is the mirror of slot k, slot 6 the particle itself.
-constexpr int StencilSize = 13;
-inline constexpr int StencilOffsets[StencilSize][2] = { { -2, 0 }, { -1, -1 }, { -1, 0 }, { -1, 1 }, { 0, -2 },
-  { 0, -1 }, { 0, 0 }, { 0, 1 }, { 0, 2 }, { 1, -1 }, { 1, 0 }, { 1, 1 }, { 2, 0 } };
-constexpr int StencilCentre = 6;
-
 struct ForceJacobian
 {
   ClothGrid grid;         // the grid the pattern was built for
@@ -79,7 +74,7 @@ struct ForceJacobian
   std::vector<int> slot;
 
   /// Stencil index of offset (di, dj), -1 outside the stencil.
-  static int stencilIndex(int di, int dj);
+  static int stencilIndex(int di, int dj) { return stencilSlot(di, dj); }
   /// Index in valuePtr() of the entry (3 p + a, 3 q + b), q = stencil k of p
   /// (which must exist).
   int entry(std::size_t p, int k, int a, int b) const
@@ -97,14 +92,6 @@ void prepareJacobianPattern(const ClothGrid& grid, ForceJacobian& jacobian);
 /// model: their segment terms and sheet normals are reused).
 void assembleForceJacobian(const ClothState& state, const ModelParameters& model, const ForceField& forces,
   JacobianForm form, ForceJacobian& out);
-
-/// Blocks dF_i/dx_j (N/m) of a two-arm term on its first (a) and second (b) arm
-/// end; the centre's follow from a term exerting no net force.
-struct ArmEndBlocks
-{
-  Eigen::Matrix3d aa = Eigen::Matrix3d::Zero(), ab = Eigen::Matrix3d::Zero();
-  Eigen::Matrix3d ba = Eigen::Matrix3d::Zero(), bb = Eigen::Matrix3d::Zero();
-};
 
 /// Exact dF/dx on the arm ends of the bending hysteresis force of moment mh
 /// (BendingHysteresis.h, bendingHysteresisForces) with the normal held: for the

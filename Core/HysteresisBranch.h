@@ -38,4 +38,36 @@ inline double advanceBranch(double branch, double dK, double transition)
   return branch;
 }
 
+/// The loop as a potential over one implicit step (NewtonImplicitEuler.h):
+/// with the branch at s0 where the deformation was last recorded, the branch
+/// after a change d is s(d) = advanceBranch(s0, d), an increasing function of d,
+/// so the loop's generalized force s(d) is the derivative of the convex
+///   Phi(d) = integral from 0 to d of s(t) dt
+/// and within the step the loop is an ordinary potential. Phi'' = ds/dd >= 0;
+/// at d = 0, where its two sides differ, the steeper one.
+struct BranchPotential
+{
+  double potential; // Phi(d), in the deformation's unit
+  double branch;    // s(d) = Phi'(d), in [-1, 1]
+  double stiffness; // Phi''(d) >= 0, per unit of the deformation
+};
+
+inline BranchPotential branchPotential(double branch, double change, double transition)
+{
+  const double x = change / transition;
+  if (change > 0.0)
+  {
+    const double decay = std::exp(-x);
+    return { change + (1.0 - branch) * transition * std::expm1(-x), 1.0 - (1.0 - branch) * decay,
+      (1.0 - branch) * decay / transition };
+  }
+  if (change < 0.0)
+  {
+    const double decay = std::exp(x);
+    return { -change + (1.0 + branch) * transition * std::expm1(x), -1.0 + (1.0 + branch) * decay,
+      (1.0 + branch) * decay / transition };
+  }
+  return { 0.0, branch, (1.0 + std::abs(branch)) / transition };
+}
+
 } // namespace cloth

@@ -1,5 +1,7 @@
-// Velocity Verlet halves, OpenMP-parallel over particles.
+// Velocity Verlet halves, parallel over particles (Parallel.h).
 #include "Leapfrog.h"
+
+#include "Parallel.h"
 
 namespace cloth
 {
@@ -10,9 +12,7 @@ void leapfrogDrift(ClothState& s, const ForceField& f, double h, LeapfrogWorkspa
   ws.halfVx.resize(s.size());
   ws.halfVy.resize(s.size());
   ws.halfVz.resize(s.size());
-#pragma omp parallel for schedule(static)
-  for (long long q = 0; q < n; ++q)
-  {
+  parallelFor(0, n, [&](long long q) {
     const std::size_t p = static_cast<std::size_t>(q);
     const double free = s.pinned[p] ? 0.0 : 1.0;
     const double hOverM = free * h / s.mass[p];
@@ -25,22 +25,20 @@ void leapfrogDrift(ClothState& s, const ForceField& f, double h, LeapfrogWorkspa
     s.vx[p] = free * (s.vx[p] + hOverM * f.fx[p]);
     s.vy[p] = free * (s.vy[p] + hOverM * f.fy[p]);
     s.vz[p] = free * (s.vz[p] + hOverM * f.fz[p]);
-  }
+  }, ParticleGrain);
 }
 
 void leapfrogKick(ClothState& s, const ForceField& f, double h, const LeapfrogWorkspace& ws)
 {
   const long long n = static_cast<long long>(s.size());
-#pragma omp parallel for schedule(static)
-  for (long long q = 0; q < n; ++q)
-  {
+  parallelFor(0, n, [&](long long q) {
     const std::size_t p = static_cast<std::size_t>(q);
     const double free = s.pinned[p] ? 0.0 : 1.0;
     const double halfHOverM = free * 0.5 * h / s.mass[p];
     s.vx[p] = ws.halfVx[p] + halfHOverM * f.fx[p];
     s.vy[p] = ws.halfVy[p] + halfHOverM * f.fy[p];
     s.vz[p] = ws.halfVz[p] + halfHOverM * f.fz[p];
-  }
+  }, ParticleGrain);
 }
 
 } // namespace cloth

@@ -1,8 +1,9 @@
-// Conjugate gradients (Eigen) and block Gauss-Seidel for the semi-implicit step.
+// Jacobi-preconditioned conjugate gradients and block Gauss-Seidel for the semi-implicit step.
 #include "LinearSolve.h"
 
+#include "Parallel.h"
+
 #include <Eigen/Dense>
-#include <Eigen/IterativeLinearSolvers>
 
 #include <vector>
 
@@ -24,9 +25,7 @@ std::vector<Eigen::Matrix3d> inverseDiagonalBlocks(const M& a)
   const int* columns = a.innerIndexPtr();
   const int* rowStart = a.outerIndexPtr();
   std::vector<Eigen::Matrix3d> inverse(static_cast<std::size_t>(blocks));
-#pragma omp parallel for schedule(static)
-  for (int p = 0; p < blocks; ++p)
-  {
+  parallelFor(0, blocks, [&](long long p) {
     Eigen::Matrix3d d = Eigen::Matrix3d::Zero();
     for (int r = 0; r < 3; ++r)
     {
@@ -40,29 +39,42 @@ std::vector<Eigen::Matrix3d> inverseDiagonalBlocks(const M& a)
       }
     }
     inverse[static_cast<std::size_t>(p)] = d.inverse();
-  }
+  }, ParticleGrain);
   return inverse;
+}
+
+/// y = A x, in parallel over blocks of rows.
+void multiply(const Matrix& a, const Eigen::VectorXd& x, Eigen::VectorXd& y)
+{
+  const double* values = a.valuePtr();
+  const int* columns = a.innerIndexPtr();
+  const int* rowStart = a.outerIndexPtr();
+  parallelFor(0, a.rows(), [&](long long row) {
+    double sum = 0.0;
+    for (int k = rowStart[row]; k < rowStart[row + 1]; ++k)
+    {
+      sum += values[k] * x[columns[k]];
+    }
+    y[row] = sum;
+  }, 3 * ParticleGrain);
 }
 
 SolveReport conjugateGradient(
   const Matrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, int maxIterations)
 {
-  // Lower|Upper: the whole matrix is stored, so Eigen multiplies with it
-  // directly, in parallel over rows.
   // The Jacobi (diagonal) preconditioner: a block (3 x 3) Jacobi one and
   // Eigen's incomplete Cholesky were measured on the 65 x 65 cotton cloth; the
   // first saved no iterations, the second saved 5x the iterations but its
   // serial factorisation made the step 3x slower.
-  Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<double>> cg;
-  cg.setTolerance(tolerance);
-  cg.setMaxIterations(maxIterations);
-  cg.compute(a);
-  x = cg.solveWithGuess(b, x);
-  SolveReport report;
-  report.iterations = static_cast<int>(cg.iterations());
-  report.residual = cg.error();
-  report.converged = cg.info() == Eigen::Success;
-  return report;
+  Eigen::VectorXd inverseDiagonal(a.rows());
+  for (Eigen::Index row = 0; row < a.rows(); ++row)
+  {
+    const double d = a.coeff(row, row);
+    inverseDiagonal[row] = d != 0.0 ? 1.0 / d : 1.0;
+  }
+  return preconditionedConjugateGradient([&](const Eigen::VectorXd& p, Eigen::VectorXd& out) { multiply(a, p, out); },
+    [&](const Eigen::VectorXd& r, Eigen::VectorXd& out) { out = inverseDiagonal.cwiseProduct(r); }, b, x, tolerance,
+    maxIterations);
 }
 
 SolveReport gaussSeidel(const Matrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, int maxIterations)

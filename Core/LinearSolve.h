@@ -1,7 +1,7 @@
 // Solvers for the symmetric positive definite system of the semi-implicit step
 // (SemiImplicitEuler.h), on matrices of 3 x 3 particle blocks:
-//   - conjugate gradients (Eigen's, with the Jacobi preconditioner; its
-//     matrix-vector products run on all OpenMP threads);
+//   - conjugate gradients (ConjugateGradient.h) with the Jacobi
+//     preconditioner; its matrix-vector products run on all threads;
 //   - block Gauss-Seidel, the solver the paper names (section 3.5): sweeps over
 //     the particles in order, each solving its own 3 x 3 diagonal block against
 //     the latest values of the others. Simple and robust, but its convergence
@@ -10,6 +10,7 @@
 // maxIterations (CG iterations, Gauss-Seidel sweeps).
 #pragma once
 
+#include "ConjugateGradient.h"
 #include "SimulationParameters.h"
 
 #include <Eigen/Core>
@@ -17,13 +18,6 @@
 
 namespace cloth
 {
-
-struct SolveReport
-{
-  int iterations = 0;     // CG iterations or Gauss-Seidel sweeps used
-  double residual = 0.0;  // |b - A x| / |b| at the end (0 when b = 0)
-  bool converged = false; // residual <= tolerance
-};
 
 /// Solves A x = b from the guess in x (A symmetric positive definite,
 /// row-major, 3 x 3 blocks along the diagonal) with the chosen solver.

@@ -2,6 +2,8 @@
 // friction impulses.
 #include "ObstacleContact.h"
 
+#include "Parallel.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -13,7 +15,10 @@ namespace
 {
 /// Puts particle p at the thickness from the surface point sp and applies the
 /// normal and friction impulses; h = 0 only removes the approaching velocity.
-void respond(ClothState& s, std::size_t p, const SurfacePoint& sp, const ContactParameters& c, double h)
+/// supportImpulse (m/s) is the normal impulse per mass the surface already
+/// gave within the step, which the friction may use as well.
+void respond(ClothState& s, std::size_t p, const SurfacePoint& sp, const ContactParameters& c, double h,
+  double supportImpulse)
 {
   const Vec3 n = sp.normal;
   const Vec3 velocity{ s.vx[p], s.vy[p], s.vz[p] };
@@ -22,11 +27,12 @@ void respond(ClothState& s, std::size_t p, const SurfacePoint& sp, const Contact
   const Vec3 vt = relative - vn * n;
   const double newVn = vn < 0.0 ? -c.restitution * vn : vn;
   const double impulse = newVn - vn; // per unit mass, m/s, >= 0
+  const double budget = impulse + supportImpulse;
   const double slip = norm(vt);
   Vec3 newVt{};
-  if (slip > c.staticFriction * impulse)
+  if (slip > c.staticFriction * budget)
   {
-    newVt = (1.0 - c.kineticFriction * impulse / slip) * vt;
+    newVt = (1.0 - c.kineticFriction * budget / slip) * vt;
   }
   const Vec3 move = (c.thickness - sp.distance) * n + h * (newVt - vt);
   s.x[p] += move.x;
@@ -40,8 +46,8 @@ void respond(ClothState& s, std::size_t p, const SurfacePoint& sp, const Contact
 
 /// Resolves particle p against each obstacle in turn, reach (m) from the
 /// particle's own motion; true when it touched one.
-bool resolveParticle(
-  ClothState& s, std::size_t p, const ObstacleSet& obstacles, const ContactParameters& c, double h, bool anyDepth)
+bool resolveParticle(ClothState& s, std::size_t p, const ObstacleSet& obstacles, const ContactParameters& c,
+  double h, bool anyDepth, double supportImpulse = 0.0)
 {
   bool touched = false;
   for (const auto& obstacle : obstacles)
@@ -59,7 +65,7 @@ bool resolveParticle(
     SurfacePoint sp;
     if (obstacle->nearest(pos, reach, sp) && sp.distance < c.thickness)
     {
-      respond(s, p, sp, c, h);
+      respond(s, p, sp, c, h, touched ? 0.0 : supportImpulse); // the support once per particle
       touched = true;
     }
   }
@@ -67,26 +73,30 @@ bool resolveParticle(
 }
 } // namespace
 
-void resolveObstacleContacts(
-  ClothState& s, const ObstacleSet& obstacles, const ContactParameters& c, double h, ContactField& out)
+void resolveObstacleContacts(ClothState& s, const ObstacleSet& obstacles, const ContactParameters& c, double h,
+  ContactField& out, const std::vector<double>* support)
 {
   const long long n = static_cast<long long>(s.size());
   out.contact.assign(s.size(), 0);
-  int contacts = 0;
-  if (!obstacles.empty())
+  if (obstacles.empty())
   {
-#pragma omp parallel for reduction(+ : contacts) schedule(static)
-    for (long long q = 0; q < n; ++q)
+    out.contacts = 0;
+    return;
+  }
+  auto resolveRange = [&](long long first, long long last) {
+    int contacts = 0;
+    for (std::size_t p = static_cast<std::size_t>(first); p < static_cast<std::size_t>(last); ++p)
     {
-      const std::size_t p = static_cast<std::size_t>(q);
-      if (!s.pinned[p] && resolveParticle(s, p, obstacles, c, h, false))
+      const double supportImpulse = support ? h * (*support)[p] / s.mass[p] : 0.0;
+      if (!s.pinned[p] && resolveParticle(s, p, obstacles, c, h, false, supportImpulse))
       {
         out.contact[p] = 1;
         ++contacts;
       }
     }
-  }
-  out.contacts = contacts;
+    return contacts;
+  };
+  out.contacts = parallelReduce(0, n, ParticleGrain, 0, resolveRange, [](int a, int b) { return a + b; });
 }
 
 StartPlacement placeOutsideObstacles(
@@ -114,9 +124,7 @@ std::vector<double> obstacleDistances(const ClothState& s, const ObstacleSet& ob
 {
   const long long n = static_cast<long long>(s.size());
   std::vector<double> distance(s.size(), std::numeric_limits<double>::infinity());
-#pragma omp parallel for schedule(static)
-  for (long long q = 0; q < n; ++q)
-  {
+  parallelFor(0, n, [&](long long q) {
     const std::size_t p = static_cast<std::size_t>(q);
     const Vec3 pos{ s.x[p], s.y[p], s.z[p] };
     for (const auto& obstacle : obstacles)
@@ -127,7 +135,7 @@ std::vector<double> obstacleDistances(const ClothState& s, const ObstacleSet& ob
         distance[p] = std::min(distance[p], sp.distance);
       }
     }
-  }
+  }, ParticleGrain);
   return distance;
 }
 

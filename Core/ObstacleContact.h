@@ -33,9 +33,13 @@ struct ContactField
 /// Moves free particles that are closer than the thickness to an obstacle (or
 /// inside it) out to the thickness along the normal, and applies the impulse
 /// above; h is the step just taken (s). The obstacles must be at the step's end
-/// time (Obstacle::moveTo). Parallel over particles.
+/// time (Obstacle::moveTo). Parallel over particles. `support`, when given, is
+/// the normal force (N) the obstacles already exerted on each particle within
+/// the step (the implicit step's repulsion, ObstacleBarrier.h): a particle the
+/// step kept resting on a surface has no approaching velocity left, and its
+/// friction impulse comes from h times that force instead.
 void resolveObstacleContacts(ClothState& state, const ObstacleSet& obstacles, const ContactParameters& contact,
-  double h, ContactField& out);
+  double h, ContactField& out, const std::vector<double>* support = nullptr);
 
 /// What placing a cloth outside the obstacles at the start did.
 struct StartPlacement

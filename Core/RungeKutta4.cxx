@@ -2,6 +2,8 @@
 // full step, combined with weights 1, 2, 2, 1 over 6.
 #include "RungeKutta4.h"
 
+#include "Parallel.h"
+
 namespace cloth
 {
 
@@ -31,9 +33,7 @@ void rungeKutta4Step(
   // at x0 + next (stage v), v0 + next (stage a) when next > 0.
   auto accumulate = [&](const ClothState& at, const ForceField& forces, double weight, double next) {
     const long long count = static_cast<long long>(n);
-#pragma omp parallel for schedule(static)
-    for (long long q = 0; q < count; ++q)
-    {
+    parallelFor(0, count, [&](long long q) {
       const std::size_t p = static_cast<std::size_t>(q);
       const double free = s.pinned[p] ? 0.0 : 1.0;
       const double inverseMass = free / s.mass[p];
@@ -54,7 +54,7 @@ void rungeKutta4Step(
         stage.vy[p] = s.vy[p] + next * ay;
         stage.vz[p] = s.vz[p] + next * az;
       }
-    }
+    }, ParticleGrain);
   };
 
   accumulate(s, f0, 1.0, 0.5 * h);
@@ -67,9 +67,7 @@ void rungeKutta4Step(
 
   const double sixth = h / 6.0;
   const long long count = static_cast<long long>(n);
-#pragma omp parallel for schedule(static)
-  for (long long q = 0; q < count; ++q)
-  {
+  parallelFor(0, count, [&](long long q) {
     const std::size_t p = static_cast<std::size_t>(q);
     s.x[p] += sixth * ws.dx[p];
     s.y[p] += sixth * ws.dy[p];
@@ -78,7 +76,7 @@ void rungeKutta4Step(
     s.vx[p] = free * (s.vx[p] + sixth * ws.dvx[p]);
     s.vy[p] = free * (s.vy[p] + sixth * ws.dvy[p]);
     s.vz[p] = free * (s.vz[p] + sixth * ws.dvz[p]);
-  }
+  }, ParticleGrain);
 }
 
 } // namespace cloth

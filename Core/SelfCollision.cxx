@@ -4,6 +4,8 @@
 // friction impulses between the touching layers.
 #include "SelfCollision.h"
 
+#include "Parallel.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -90,48 +92,65 @@ SelfRepulsion addSelfRepulsion(const ClothState& s, const ModelParameters& model
   c.stiffness.assign(n, std::array<double, 6>{});
   c.start.assign(n + 1, 0);
 
-  double energy = 0.0, omegaSquaredMax = 0.0, closest = std::numeric_limits<double>::infinity();
-#pragma omp parallel for reduction(+ : energy) reduction(max : omegaSquaredMax) reduction(min : closest) \
-  schedule(static)
-  for (long long k = 0; k < count; ++k)
+  // Per chunk of particles, folded in chunk order: the sums do not depend on
+  // the thread count.
+  struct Repulsion
   {
-    const std::size_t p = static_cast<std::size_t>(k);
-    const Vec3 vp{ s.vx[p], s.vy[p], s.vz[p] };
-    Vec3 force{};
-    std::array<double, 6> block{};
-    double omegaSquared = 0.0;
-    std::uint32_t touching = 0;
-    forEachPair(s, c, p, reach, [&](std::size_t q, double r, const Vec3& unit) {
-      // The distance the pair could close to within the prediction step.
-      const double closing = std::max(0.0, -dot(vp - Vec3{ s.vx[q], s.vy[q], s.vz[q] }, unit));
-      const double predicted = std::max(0.5 * r, r - closing * predictionStep);
-      omegaSquared += repulsionStiffness(predicted, h, c0) *
-        (1.0 / s.mass[p] + 1.0 / std::sqrt(s.mass[p] * s.mass[q]));
-      if (r < h)
-      {
-        force += repulsionForce(r, h, c0) * unit;
-        const double k2 = repulsionStiffness(r, h, c0);
-        block[0] += k2 * unit.x * unit.x;
-        block[1] += k2 * unit.y * unit.y;
-        block[2] += k2 * unit.z * unit.z;
-        block[3] += k2 * unit.x * unit.y;
-        block[4] += k2 * unit.x * unit.z;
-        block[5] += k2 * unit.y * unit.z;
-        energy += 0.5 * repulsionEnergy(r, h, c0); // half: the partner counts the other half
-        closest = std::min(closest, r);
-        ++touching;
-      }
-    });
-    fx[p] += force.x;
-    fy[p] += force.y;
-    fz[p] += force.z;
-    c.stiffness[p] = block;
-    c.count[p] = touching;
-    if (!s.pinned[p])
+    double energy = 0.0, omegaSquaredMax = 0.0, closest = std::numeric_limits<double>::infinity();
+  };
+  auto pairsOf = [&](long long first, long long last) {
+    Repulsion chunk;
+    double& energy = chunk.energy;
+    double& omegaSquaredMax = chunk.omegaSquaredMax;
+    double& closest = chunk.closest;
+    for (std::size_t p = static_cast<std::size_t>(first); p < static_cast<std::size_t>(last); ++p)
     {
-      omegaSquaredMax = std::max(omegaSquaredMax, omegaSquared);
+      const Vec3 vp{ s.vx[p], s.vy[p], s.vz[p] };
+      Vec3 force{};
+      std::array<double, 6> block{};
+      double omegaSquared = 0.0;
+      std::uint32_t touching = 0;
+      forEachPair(s, c, p, reach, [&](std::size_t q, double r, const Vec3& unit) {
+        // The distance the pair could close to within the prediction step.
+        const double closing = std::max(0.0, -dot(vp - Vec3{ s.vx[q], s.vy[q], s.vz[q] }, unit));
+        const double predicted = std::max(0.5 * r, r - closing * predictionStep);
+        omegaSquared += repulsionStiffness(predicted, h, c0) *
+          (1.0 / s.mass[p] + 1.0 / std::sqrt(s.mass[p] * s.mass[q]));
+        if (r < h)
+        {
+          force += repulsionForce(r, h, c0) * unit;
+          const double k2 = repulsionStiffness(r, h, c0);
+          block[0] += k2 * unit.x * unit.x;
+          block[1] += k2 * unit.y * unit.y;
+          block[2] += k2 * unit.z * unit.z;
+          block[3] += k2 * unit.x * unit.y;
+          block[4] += k2 * unit.x * unit.z;
+          block[5] += k2 * unit.y * unit.z;
+          energy += 0.5 * repulsionEnergy(r, h, c0); // half: the partner counts the other half
+          closest = std::min(closest, r);
+          ++touching;
+        }
+      });
+      fx[p] += force.x;
+      fy[p] += force.y;
+      fz[p] += force.z;
+      c.stiffness[p] = block;
+      c.count[p] = touching;
+      if (!s.pinned[p])
+      {
+        omegaSquaredMax = std::max(omegaSquaredMax, omegaSquared);
+      }
     }
-  }
+    return chunk;
+  };
+  auto fold = [](Repulsion a, const Repulsion& b) {
+    a.energy += b.energy;
+    a.omegaSquaredMax = std::max(a.omegaSquaredMax, b.omegaSquaredMax);
+    a.closest = std::min(a.closest, b.closest);
+    return a;
+  };
+  const Repulsion total = parallelReduce(0, count, ParticleGrain, Repulsion{}, pairsOf, fold);
+  const double energy = total.energy, omegaSquaredMax = total.omegaSquaredMax, closest = total.closest;
 
   for (std::size_t p = 0; p < n; ++p)
   {
@@ -143,9 +162,7 @@ SelfRepulsion addSelfRepulsion(const ClothState& s, const ModelParameters& model
   c.closest = closest;
   if (c.start[n] > 0)
   {
-#pragma omp parallel for schedule(static)
-    for (long long k = 0; k < count; ++k)
-    {
+    parallelFor(0, count, [&](long long k) {
       const std::size_t p = static_cast<std::size_t>(k);
       std::uint32_t e = c.start[p];
       forEachPair(s, c, p, reach, [&](std::size_t q, double r, const Vec3&) {
@@ -156,7 +173,7 @@ SelfRepulsion addSelfRepulsion(const ClothState& s, const ModelParameters& model
           ++e;
         }
       });
-    }
+    }, ParticleGrain);
   }
   return { energy, omegaSquaredMax };
 }
@@ -171,13 +188,11 @@ void applySelfFriction(ClothState& s, const ContactParameters& contact, const Se
   const long long count = static_cast<long long>(n);
   std::vector<Vec3> dv(n);
   auto inverseMass = [&](std::size_t p) { return s.pinned[p] ? 0.0 : 1.0 / s.mass[p]; };
-#pragma omp parallel for schedule(static)
-  for (long long k = 0; k < count; ++k)
-  {
+  parallelFor(0, count, [&](long long k) {
     const std::size_t p = static_cast<std::size_t>(k);
     if (s.pinned[p])
     {
-      continue;
+      return;
     }
     Vec3 change{};
     for (std::uint32_t e = c.start[p]; e < c.start[p + 1]; ++e)
@@ -211,10 +226,8 @@ void applySelfFriction(ClothState& s, const ContactParameters& contact, const Se
       change += (share * inverseMass(p) / sum) * pairChange;
     }
     dv[p] = change;
-  }
-#pragma omp parallel for schedule(static)
-  for (long long k = 0; k < count; ++k)
-  {
+  }, ParticleGrain);
+  parallelFor(0, count, [&](long long k) {
     const std::size_t p = static_cast<std::size_t>(k);
     s.vx[p] += dv[p].x;
     s.vy[p] += dv[p].y;
@@ -222,7 +235,7 @@ void applySelfFriction(ClothState& s, const ContactParameters& contact, const Se
     s.x[p] += h * dv[p].x;
     s.y[p] += h * dv[p].y;
     s.z[p] += h * dv[p].z;
-  }
+  }, ParticleGrain);
 }
 
 } // namespace cloth

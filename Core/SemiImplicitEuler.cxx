@@ -1,6 +1,8 @@
 // Forming and solving the linear system of eq. 24, and the update.
 #include "SemiImplicitEuler.h"
 
+#include "Parallel.h"
+
 #include <algorithm>
 
 namespace cloth
@@ -21,11 +23,9 @@ SolveReport solveVelocityChange(const ClothState& s, const ForceField& forces, d
   double* a = ws.system.valuePtr();
   const long long entries = j.stiffness.nonZeros();
   const double h2 = h * h;
-#pragma omp parallel for simd schedule(static)
-  for (long long e = 0; e < entries; ++e)
-  {
+  parallelFor(0, entries, [&](long long e) {
     a[e] = -h * d[e] - h2 * k[e];
-  }
+  }, ParticleGrain);
 
   // h dF/dx v0, then the right-hand side h (F0 + h dF/dx v0).
   Eigen::VectorXd v0(size);
@@ -104,12 +104,10 @@ SolveReport solveVelocityChange(const ClothState& s, const ForceField& forces, d
 void applyVelocityChange(ClothState& s, const Eigen::VectorXd& dv, double h)
 {
   const long long n = static_cast<long long>(s.size());
-#pragma omp parallel for schedule(static)
-  for (long long p = 0; p < n; ++p)
-  {
+  parallelFor(0, n, [&](long long p) {
     if (s.pinned[static_cast<std::size_t>(p)])
     {
-      continue;
+      return;
     }
     const std::size_t q = static_cast<std::size_t>(p);
     s.vx[q] += dv[3 * p];
@@ -118,7 +116,7 @@ void applyVelocityChange(ClothState& s, const Eigen::VectorXd& dv, double h)
     s.x[q] += h * s.vx[q];
     s.y[q] += h * s.vy[q];
     s.z[q] += h * s.vz[q];
-  }
+  }, ParticleGrain);
 }
 
 } // namespace cloth

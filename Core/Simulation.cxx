@@ -3,11 +3,12 @@
 #include "Simulation.h"
 
 #include "AdaptiveTimeStep.h"
-#include "ExplicitEuler.h"
-#include "ForceJacobian.h"
 #include "CantileverScene.h"
 #include "DrapeScene.h"
+#include "ExplicitEuler.h"
+#include "ForceJacobian.h"
 #include "HangingScene.h"
+#include "Parallel.h"
 #include "WaveScene.h"
 
 #include <algorithm>
@@ -27,24 +28,25 @@ double largestStrainChange(const ClothState& s, const ForceField& before)
   const ClothGrid& g = s.grid;
   const long long n = static_cast<long long>(s.size());
   const std::size_t row = static_cast<std::size_t>(g.nx);
-  double largest = 0.0;
-#pragma omp parallel for reduction(max : largest) schedule(static)
-  for (long long q = 0; q < n; ++q)
-  {
-    const std::size_t p = static_cast<std::size_t>(q);
-    const bool ends[2] = { (p % row) + 1 < row && s.linked(p, p + 1), p + row < s.size() && s.linked(p, p + row) };
-    const std::size_t to[2] = { p + 1, p + row };
-    for (int k = 0; k < 2; ++k)
+  auto segmentsOf = [&](long long first, long long last) {
+    double largest = 0.0;
+    for (std::size_t p = static_cast<std::size_t>(first); p < static_cast<std::size_t>(last); ++p)
     {
-      if (ends[k])
+      const bool ends[2] = { (p % row) + 1 < row && s.linked(p, p + 1), p + row < s.size() && s.linked(p, p + row) };
+      const std::size_t to[2] = { p + 1, p + row };
+      for (int k = 0; k < 2; ++k)
       {
-        const double dx = s.x[to[k]] - s.x[p], dy = s.y[to[k]] - s.y[p], dz = s.z[to[k]] - s.z[p];
-        const double strain = (std::sqrt(dx * dx + dy * dy + dz * dz) - g.spacing) / g.spacing;
-        largest = std::max(largest, std::abs(strain - before.segments[p].strain[k]));
+        if (ends[k])
+        {
+          const double dx = s.x[to[k]] - s.x[p], dy = s.y[to[k]] - s.y[p], dz = s.z[to[k]] - s.z[p];
+          const double strain = (std::sqrt(dx * dx + dy * dy + dz * dz) - g.spacing) / g.spacing;
+          largest = std::max(largest, std::abs(strain - before.segments[p].strain[k]));
+        }
       }
     }
-  }
-  return largest;
+    return largest;
+  };
+  return parallelReduce(0, n, ParticleGrain, 0.0, segmentsOf, [](double a, double b) { return std::max(a, b); });
 }
 
 ClothState makeScene(const SceneParameters& scene, const ModelParameters& model)
@@ -133,7 +135,18 @@ void Simulation::checkHealthy(const char* when) const
 
 double Simulation::step(double target)
 {
-  const double h = Control.integrator == Integrator::SemiImplicitEuler ? semiImplicitStep(target) : explicitStep(target);
+  double h = 0.0;
+  switch (Control.integrator)
+  {
+    case Integrator::SemiImplicitEuler:
+      h = semiImplicitStep(target);
+      break;
+    case Integrator::ImplicitEulerNewton:
+      h = newtonStep(target);
+      break;
+    default:
+      h = explicitStep(target);
+  }
   State.lastTimeStep = h;
   ++State.stepCount;
   return h;
@@ -251,6 +264,48 @@ double Simulation::semiImplicitStep(double target)
   }
 }
 
+double Simulation::newtonStep(double target)
+{
+  const double remaining = target - State.time;
+  double proposal = ProposedStep > 0.0 ? std::min(ProposedStep, Control.maxStep) : Control.maxStep;
+  for (;;)
+  {
+    const double h = landingTimeStep(proposal, remaining, Control);
+    const double end = (h >= remaining) ? target : State.time + h;
+    for (const auto& obstacle : Obstacles)
+    {
+      obstacle->moveTo(end); // the step's minimisation sees them where the step ends
+    }
+    const NewtonReport report = newtonImplicitEulerStep(State, Forces, Model, Control, Obstacles, h, Newton);
+    if (report.converged)
+    {
+      Solver.last = { report.linearIterations, report.linearResidual, true };
+      Solver.iterations += report.linearIterations;
+      Solver.lastNewtonIterations = report.iterations;
+      Solver.newtonIterations += report.iterations;
+      State.time = end;
+      // After a halving, grow back by 2x per step.
+      ProposedStep = std::min(Control.maxStep, 2.0 * h);
+      applyContacts(h, &Newton.potential.obstacleSupport());
+      evaluateForces(Control.maxStep, false);
+      checkHealthy("during the step");
+      return h;
+    }
+    ++Solver.rejectedSteps;
+    proposal = 0.5 * h;
+    if (proposal < Control.minStep)
+    {
+      std::ostringstream msg;
+      msg << "the implicit Euler (Newton) step fell below MinTimeStep " << Control.minStep << " s at t = "
+          << State.time << " s: " << report.failure << " (" << report.iterations << " Newton iterations, last "
+          << "correction " << report.correction << " m, NewtonTolerance " << Control.newtonTolerance
+          << " x Spacing; last CG residual " << report.linearResidual << "). Raise NewtonMaxIterations or "
+          << "NewtonTolerance, or check C0 and the forces applied";
+      throw SimulationError(msg.str());
+    }
+  }
+}
+
 StartPlacement Simulation::setObstacles(const ObstacleSet& added)
 {
   ObstacleSet obstacles = SceneObstacles;
@@ -293,7 +348,7 @@ StartPlacement Simulation::setObstacles(const ObstacleSet& added)
   return placement;
 }
 
-void Simulation::applyContacts(double h)
+void Simulation::applyContacts(double h, const std::vector<double>* support)
 {
   if (Obstacles.empty() && !Model.contact.selfCollision)
   {
@@ -316,7 +371,7 @@ void Simulation::applyContacts(double h)
   {
     obstacle->moveTo(State.time);
   }
-  resolveObstacleContacts(State, Obstacles, Model.contact, h, Contacts);
+  resolveObstacleContacts(State, Obstacles, Model.contact, h, Contacts, support);
   if (leapfrog)
   {
     for (std::size_t p = 0; p < State.size(); ++p)

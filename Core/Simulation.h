@@ -3,12 +3,13 @@
 // a front end advances incrementally. Front ends (the ParaView source, clothsim)
 // only set parameters, call advanceTo and read the state. The step is the one of
 // StepControl::integrator (section 3.5): explicit Euler, semi-implicit Euler,
-// leapfrog or RK4.
+// leapfrog, RK4, or implicit Euler solved by Newton's method.
 #pragma once
 
 #include "ClothState.h"
 #include "ForceAssembly.h"
 #include "Leapfrog.h"
+#include "NewtonImplicitEuler.h"
 #include "ObstacleContact.h"
 #include "RungeKutta4.h"
 #include "SemiImplicitEuler.h"
@@ -53,12 +54,16 @@ public:
   /// SimulationError without rolling back (advanceTo does the roll-back).
   double step(double target);
 
-  /// The semi-implicit step's bookkeeping (zero for the explicit methods).
+  /// The implicit steps' bookkeeping (zero for the explicit methods).
   struct SolverStatistics
   {
-    SolveReport last;           // the linear solve of the last accepted step
-    long long iterations = 0;   // CG iterations or Gauss-Seidel sweeps, all steps
+    // The linear solve of the last accepted step; for the Newton step its
+    // iterations are those of all its Newton iterations, its residual the last's.
+    SolveReport last;
+    long long iterations = 0;    // CG iterations or Gauss-Seidel sweeps, all steps
     long long rejectedSteps = 0; // steps retried shorter (no convergence, strain change)
+    int lastNewtonIterations = 0;     // Newton iterations of the last accepted step
+    long long newtonIterations = 0;   // all steps
   };
   const SolverStatistics& solverStatistics() const { return Solver; }
 
@@ -96,11 +101,15 @@ private:
   double explicitStep(double target);
   /// The semi-implicit step with its own adaptation; returns h.
   double semiImplicitStep(double target);
+  /// The implicit Euler (Newton) step, halved when Newton does not converge;
+  /// returns h.
+  double newtonStep(double target);
   /// Kinetic energy and fastest speed in Summary from the current velocities.
   void updateKinematics();
   /// After the positions of a step of h moved (before the forces there): the
-  /// obstacle contacts and the self-collision friction.
-  void applyContacts(double h);
+  /// obstacle contacts and the self-collision friction; `support` as for
+  /// resolveObstacleContacts.
+  void applyContacts(double h, const std::vector<double>* support = nullptr);
 
   ModelParameters Model;
   StepControl Control;
@@ -113,6 +122,7 @@ private:
   ContactField Contacts;
   double ProposedStep = 0.0; // the semi-implicit step's next try, s (0: MaxTimeStep)
   SemiImplicitWorkspace Implicit;
+  NewtonWorkspace Newton;
   LeapfrogWorkspace Verlet;
   RungeKutta4Workspace Stages;
 };

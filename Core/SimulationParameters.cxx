@@ -116,6 +116,8 @@ const char* integratorName(Integrator integrator)
       return "Leapfrog";
     case Integrator::RungeKutta4:
       return "RK4";
+    case Integrator::ImplicitEulerNewton:
+      return "Implicit Euler (Newton)";
   }
   return "unknown";
 }
@@ -128,10 +130,11 @@ const char* linearSolverName(LinearSolver solver)
 void validate(const StepControl& control)
 {
   const int integrator = static_cast<int>(control.integrator);
-  if (integrator < 0 || integrator > 3)
+  if (integrator < 0 || integrator > 4)
   {
     throw std::invalid_argument("Integrator must be 0 (Explicit Euler), 1 (Semi-Implicit Euler), "
-                                "2 (Leapfrog) or 3 (RK4), got " + std::to_string(integrator));
+                                "2 (Leapfrog), 3 (RK4) or 4 (Implicit Euler (Newton)), got " +
+      std::to_string(integrator));
   }
   const int solver = static_cast<int>(control.solver);
   if (solver < 0 || solver > 1)
@@ -151,6 +154,18 @@ void validate(const StepControl& control)
       std::to_string(control.solverMaxIterations) + ")");
   }
   requirePositive("MaxStrainChange", control.maxStrainChange);
+  requirePositive("NewtonTolerance", control.newtonTolerance);
+  if (control.newtonMaxIterations < 1)
+  {
+    throw std::invalid_argument("NewtonMaxIterations must be at least 1 (got " +
+      std::to_string(control.newtonMaxIterations) + ")");
+  }
+  requirePositive("NewtonSolverTolerance", control.newtonSolverTolerance);
+  if (control.newtonSolverTolerance >= 1.0)
+  {
+    throw std::invalid_argument("NewtonSolverTolerance must be below 1 (got " +
+      describe(control.newtonSolverTolerance) + "): it is the residual relative to the right-hand side");
+  }
   requirePositive("CFL", control.cfl);
   if (control.cfl > 1.0)
   {

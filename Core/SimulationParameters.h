@@ -118,7 +118,10 @@ enum class Integrator
   ExplicitEuler = 0,     // eq. 25, first order (ExplicitEuler.h)
   SemiImplicitEuler = 1, // eq. 24, linearised backward Euler, first order (SemiImplicitEuler.h)
   Leapfrog = 2,          // velocity Verlet, second order, symplectic (Leapfrog.h)
-  RungeKutta4 = 3        // classical Runge-Kutta, fourth order (RungeKutta4.h)
+  RungeKutta4 = 3,       // classical Runge-Kutta, fourth order (RungeKutta4.h)
+  // Backward Euler solved by Newton's method on the incremental potential, first
+  // order, no stability limit (NewtonImplicitEuler.h)
+  ImplicitEulerNewton = 4
 };
 
 /// The solvers of the semi-implicit step's linear system (LinearSolver property).
@@ -142,6 +145,15 @@ struct StepControl
   // MaxStrainChange: the largest change of any segment's strain one step may
   // make; a step that goes further is retried shorter (dimensionless).
   double maxStrainChange = 0.01;
+  // Implicit Euler (Newton) only. NewtonTolerance: Newton's method stops when
+  // no particle moved more than this fraction of Spacing in its last update
+  // (dimensionless). NewtonMaxIterations: the most Newton iterations of a step
+  // before it is retried with h/2. NewtonSolverTolerance: relative residual at
+  // which each iteration's multigrid-preconditioned CG solve stops, in (0, 1)
+  // (an inexact Newton step; SolverMaxIterations caps its iterations).
+  double newtonTolerance = 1e-3;
+  int newtonMaxIterations = 20;
+  double newtonSolverTolerance = 1e-2;
 };
 
 /// The name of an integrator or solver as the GUI shows it ("Semi-Implicit Euler").

@@ -12,6 +12,7 @@ add_executable(ClothCoreTests
   TestForceAssembly.cxx
   TestForceJacobian.cxx
   TestHangingCloth.cxx
+  TestImplicitEulerNewton.cxx
   TestIntegrators.cxx
   TestKesLoopFit.cxx
   TestMaterial.cxx
@@ -24,6 +25,6 @@ add_executable(ClothCoreTests
   TestStretchForce.cxx
   TestVirtualKesTest.cxx
   TestWaveScene.cxx)
-target_link_libraries(ClothCoreTests PRIVATE ClothCore GTest::gtest_main OpenMP::OpenMP_CXX)
+target_link_libraries(ClothCoreTests PRIVATE ClothCore GTest::gtest_main)
 target_compile_definitions(ClothCoreTests PRIVATE "CLOTH_DATA_DIR=\"${CMAKE_SOURCE_DIR}/Data\"")
 gtest_discover_tests(ClothCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)

@@ -3,9 +3,9 @@
 // behaviour, thread-count independence and roll-back on divergence.
 #include "HangingScene.h"
 #include "Simulation.h"
+#include "TestUtilities.h"
 
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -192,20 +192,11 @@ TEST(HangingCloth, ViscousDampingDecaysRigidMotionAtItsRate)
 
 TEST(HangingCloth, ResultDoesNotDependOnThreadCount)
 {
-  auto run = [](int threads) {
-    omp_set_num_threads(threads);
+  fixtures::expectSameOnOneAndTwoThreads([] {
     Simulation sim(scene(33, 1.0 / 32), ModelParameters{}, StepControl{});
     sim.advanceTo(0.15);
     return sim.state();
-  };
-  const int saved = omp_get_max_threads();
-  const ClothState one = run(1);
-  const ClothState two = run(2);
-  omp_set_num_threads(saved);
-  ASSERT_EQ(one.stepCount, two.stepCount);
-  EXPECT_EQ(one.x, two.x); // bit for bit
-  EXPECT_EQ(one.z, two.z);
-  EXPECT_EQ(one.vz, two.vz);
+  });
 }
 
 TEST(HangingCloth, DivergenceIsReportedAndRolledBack)

@@ -6,15 +6,17 @@
 #include "MaterialPresets.h"
 #include "SemiImplicitEuler.h"
 #include "Simulation.h"
+#include "TestUtilities.h"
 
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 using namespace cloth;
+using fixtures::cotton;
+using fixtures::hanging;
 
 namespace
 {
@@ -73,21 +75,6 @@ double totalEnergy(const Simulation& sim)
   return sim.summary().kineticEnergy + sim.summary().potentialEnergy();
 }
 
-/// Cotton (the shipped preset, hysteresis included) on a 17 x 17 hanging cloth.
-ModelParameters cotton()
-{
-  ModelParameters model;
-  applyMaterial(materialPreset(MaterialPreset::Cotton), model);
-  return model;
-}
-
-SceneParameters hanging(int n)
-{
-  SceneParameters scene;
-  scene.nx = scene.ny = n;
-  scene.spacing = 1.0 / (n - 1);
-  return scene;
-}
 } // namespace
 
 TEST(Integrators, ConvergenceOrdersOnQuadraticDragFall)
@@ -300,18 +287,9 @@ TEST(Integrators, SemiImplicitResultDoesNotDependOnThreadCount)
 {
   // The Jacobian is assembled in row colours and CG's products split by rows,
   // so the step is bit-identical for any number of threads.
-  std::vector<ClothState> results;
-  const int saved = omp_get_max_threads();
-  for (int threads : { 1, 2 })
-  {
-    omp_set_num_threads(threads);
+  fixtures::expectSameOnOneAndTwoThreads([] {
     Simulation sim(hanging(17), cotton(), controlFor(Integrator::SemiImplicitEuler, 0.01));
     sim.advanceTo(0.1);
-    results.push_back(sim.state());
-  }
-  omp_set_num_threads(saved);
-  ASSERT_EQ(results[0].stepCount, results[1].stepCount);
-  EXPECT_EQ(results[0].x, results[1].x);
-  EXPECT_EQ(results[0].z, results[1].z);
-  EXPECT_EQ(results[0].vz, results[1].vz);
+    return sim.state();
+  });
 }

@@ -5,7 +5,11 @@
 #include "ClothState.h"
 #include "ForceAssembly.h"
 #include "HangingScene.h"
+#include "MaterialPresets.h"
+#include "Parallel.h"
 #include "SimulationParameters.h"
+
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
@@ -63,6 +67,43 @@ inline double internalEnergyMoved(
   ForceField scratch;
   const ForceSummary e = computeForces(moved, model, 0.0, scratch);
   return e.stretchEnergy + e.bendingEnergy + e.shearEnergy;
+}
+
+/// The shipped cotton (the Cotton preset, hysteresis included).
+inline ModelParameters cotton()
+{
+  ModelParameters model;
+  applyMaterial(materialPreset(MaterialPreset::Cotton), model);
+  return model;
+}
+
+/// The hanging 1 m x 1 m cloth with n x n particles.
+inline SceneParameters hanging(int n)
+{
+  SceneParameters scene;
+  scene.nx = scene.ny = n;
+  scene.spacing = 1.0 / (n - 1);
+  return scene;
+}
+
+/// Expects the states that run() returns on 1 and on 2 threads to be the same
+/// bit for bit (positions and velocities); the thread count is restored.
+template <class Run>
+void expectSameOnOneAndTwoThreads(Run run)
+{
+  const int saved = threadCount();
+  setThreadCount(1);
+  const ClothState one = run();
+  setThreadCount(2);
+  const ClothState two = run();
+  setThreadCount(saved);
+  ASSERT_EQ(one.stepCount, two.stepCount);
+  EXPECT_EQ(one.x, two.x);
+  EXPECT_EQ(one.y, two.y);
+  EXPECT_EQ(one.z, two.z);
+  EXPECT_EQ(one.vx, two.vx);
+  EXPECT_EQ(one.vy, two.vy);
+  EXPECT_EQ(one.vz, two.vz);
 }
 
 /// Only internal forces: no gravity.

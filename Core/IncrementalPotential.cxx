@@ -1,0 +1,632 @@
+// The implicit Euler step's incremental potential: its energy, gradient and
+// positive definite Hessian on the fixed block pattern (IncrementalPotential.h).
+#include "IncrementalPotential.h"
+
+#include "AirResistance.h"
+#include "ArmHessians.h"
+#include "ArmPair.h"
+#include "GridStencil.h"
+#include "HysteresisBranch.h"
+#include "ObstacleBarrier.h"
+#include "Parallel.h"
+#include "SelfCollision.h"
+#include "ShearForce.h"
+#include "StretchDamping.h"
+#include "StretchForce.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace cloth
+{
+
+namespace
+{
+
+/// The three members of each centre term, as (di, dj) from the centre: first
+/// end, centre, second end; in the order of the Terms of a centre (the weft and
+/// warp hinges, then the quadrants east-north, north-west, west-south and
+/// south-east, as ForceAssembly.h's CentreTerms).
+constexpr int TermMembers[IncrementalPotential::TermsPerCentre][3][2] = {
+  { { 0, -1 }, { 0, 0 }, { 0, 1 } }, // weft hinge: west, centre, east
+  { { -1, 0 }, { 0, 0 }, { 1, 0 } }, // warp hinge: south, centre, north
+  { { 0, 1 }, { 0, 0 }, { 1, 0 } },  // east-north
+  { { 1, 0 }, { 0, 0 }, { 0, -1 } }, // north-west
+  { { 0, -1 }, { 0, 0 }, { -1, 0 } }, // west-south
+  { { -1, 0 }, { 0, 0 }, { 0, 1 } }, // south-east
+};
+
+/// The centres whose terms can involve a particle: itself and its four
+/// neighbours, as (di, dj) from it.
+constexpr int Centres[5][2] = { { 0, 0 }, { 0, 1 }, { 0, -1 }, { 1, 0 }, { -1, 0 } };
+
+/// The member of term t (at a centre (dci, dcj) from the particle) that the
+/// particle is, or -1.
+int roleIn(int t, int dci, int dcj)
+{
+  for (int m = 0; m < 3; ++m)
+  {
+    if (TermMembers[t][m][0] == -dci && TermMembers[t][m][1] == -dcj)
+    {
+      return m;
+    }
+  }
+  return -1;
+}
+
+/// A term's second derivatives in its two arm ends, in the Definite or the
+/// Exact form (IncrementalPotential.h, Term).
+ArmEndBlocks termBlocks(const IncrementalPotential::Term& t, const Vec3& sheetNormal, bool exact)
+{
+  const Arms arms(t.e1, t.inverseL1, t.e2, t.inverseL2);
+  ArmEndBlocks blocks;
+  addScaled(blocks, exact ? t.exactOuter : t.outer, outer(toEigen(t.g1), toEigen(t.g2)));
+  if (!exact)
+  {
+    if (t.rigidity > 0.0)
+    {
+      addScaled(blocks, t.rigidity, bendVectorGaussNewton(arms));
+    }
+    return blocks;
+  }
+  if (t.cosine != 0.0)
+  {
+    addScaled(blocks, t.cosine, cosineHessian(arms));
+  }
+  if (t.normal != 0.0)
+  {
+    const Eigen::Vector3d n = toEigen(sheetNormal);
+    blocks.aa += t.normal * unitDotHessian(arms.e1, arms.inverseL1, n);
+    blocks.bb += t.normal * unitDotHessian(arms.e2, arms.inverseL2, n);
+  }
+  return blocks;
+}
+
+/// Block (role, member) of a term from its arm-end blocks; members 0, 1, 2 are
+/// the first end, the centre and the second end, the centre's blocks minus
+/// the sum over both ends (the term depends on the arm vectors only).
+Block3 memberBlock(const ArmEndBlocks& b, int role, int member)
+{
+  const Block3* f[2][2] = { { &b.aa, &b.ab }, { &b.ba, &b.bb } };
+  auto sum = [&](int arm, int m) -> Block3 {
+    // Arm `arm` of the role against member m.
+    if (m == 1)
+    {
+      return -(*f[arm][0] + *f[arm][1]);
+    }
+    return *f[arm][m / 2];
+  };
+  if (role == 1)
+  {
+    return -(sum(0, member) + sum(1, member));
+  }
+  return sum(role / 2, member);
+}
+
+/// Arm k of a term (0: first, 2: second) from the centre's arms.
+struct Arm
+{
+  Vec3 unit;
+  double inverseLength = 0.0; // 0: no arm
+};
+
+} // namespace
+
+void IncrementalPotential::begin(
+  const ClothState& s, const ForceField& forces, const ModelParameters& model, double h, const ObstacleSet& obstacles)
+{
+  Model = model;
+  H = h;
+  Obstacles = &obstacles;
+  const ClothGrid& g = s.grid;
+  Grid = PaddedGrid{ g.nx, g.ny };
+  const std::size_t n = s.size();
+  const std::size_t row = static_cast<std::size_t>(g.nx);
+  Fixed.assign(n, 0);
+  X0 = s.x;
+  Y0 = s.y;
+  Z0 = s.z;
+  Predicted.resize(n);
+  DampingDirection.assign(n, { Vec3{}, Vec3{} });
+  DampingCoefficient.assign(n, { 0.0, 0.0 });
+  AirCoefficient.assign(n, 0.0);
+  SheetNormal = forces.sheetNormal.size() == n ? forces.sheetNormal : std::vector<Vec3>(n);
+  Segments.resize(n);
+  Terms.resize(n);
+  RowEnergy.assign(static_cast<std::size_t>(g.ny), 0.0);
+  Clearance.assign(n, 0.0);
+  ObstacleGradient.assign(n, Vec3{});
+  ObstacleStiffness.assign(n, {});
+  Support.assign(n, 0.0);
+  // Beyond this a move is checked for crossing a surface (obstaclePass).
+  const double clearanceReach = std::max(4.0 * g.spacing, 2.0 * model.contact.thickness);
+
+  const Vec3 gravityDrop = (h * h) * model.gravity;
+  parallelFor(0, static_cast<long long>(n), [&](long long q) {
+    const std::size_t p = static_cast<std::size_t>(q);
+    Fixed[p] = (s.pinned[p] || !s.isPresent(p)) ? 1 : 0;
+    const Vec3 x0{ X0[p], Y0[p], Z0[p] };
+    Predicted[p] = Fixed[p] ? x0 : x0 + h * Vec3{ s.vx[p], s.vy[p], s.vz[p] } + gravityDrop;
+    const SegmentTerms& t = forces.segments[p];
+    const std::size_t ends[2] = { p + 1, p + row };
+    for (int k = 0; k < 2; ++k)
+    {
+      if (t.inverseLength[k] > 0.0)
+      {
+        DampingDirection[p][static_cast<std::size_t>(k)] = t.unit[k];
+        DampingCoefficient[p][static_cast<std::size_t>(k)] =
+          stretchDampingForce(model.stretchDamping, s.mass[p], s.mass[ends[k]], 1.0);
+      }
+    }
+    if (model.c3 > 0.0 && !Fixed[p])
+    {
+      // The drag coefficient C3 a |n0.U0| at the start (AirResistance.h).
+      const std::size_t j = p % row;
+      const Vec3 east = t.unit[0], north = t.unit[1];
+      const Vec3 west = j > 0 ? -1.0 * forces.segments[p - 1].unit[0] : Vec3{};
+      const Vec3 south = p >= row ? -1.0 * forces.segments[p - row].unit[1] : Vec3{};
+      const bool hasWest = j > 0 && forces.segments[p - 1].inverseLength[0] > 0.0;
+      const bool hasSouth = p >= row && forces.segments[p - row].inverseLength[1] > 0.0;
+      const Vec3 normal = surfaceNormal(t.inverseLength[0] > 0.0 ? &east : nullptr, hasWest ? &west : nullptr,
+        t.inverseLength[1] > 0.0 ? &north : nullptr, hasSouth ? &south : nullptr);
+      const Vec3 relativeWind = model.wind - Vec3{ s.vx[p], s.vy[p], s.vz[p] };
+      AirCoefficient[p] = model.c3 * (s.mass[p] / model.arealDensity) * std::abs(dot(normal, relativeWind));
+    }
+    if (!obstacles.empty() && !Fixed[p])
+    {
+      Clearance[p] = obstacleClearance(obstacles, x0, clearanceReach);
+    }
+  }, ParticleGrain);
+}
+
+double IncrementalPotential::obstaclePass(const ClothState& s)
+{
+  const double thickness = Model.contact.thickness;
+  auto range = [&](long long first, long long last) {
+    double energy = 0.0;
+    for (std::size_t p = static_cast<std::size_t>(first); p < static_cast<std::size_t>(last); ++p)
+    {
+      ObstacleGradient[p] = Vec3{};
+      ObstacleStiffness[p] = {};
+      Support[p] = 0.0;
+      if (Fixed[p])
+      {
+        continue;
+      }
+      const Vec3 x{ s.x[p], s.y[p], s.z[p] };
+      const Vec3 start{ X0[p], Y0[p], Z0[p] };
+      if (norm(x - start) > Clearance[p] && !obstaclePathClear(*Obstacles, start, x, 1e-3 * thickness))
+      {
+        energy = std::numeric_limits<double>::infinity();
+        continue;
+      }
+      const BarrierResponse barrier = obstacleBarrier(*Obstacles, x, thickness, Model.c0);
+      energy += barrier.energy;
+      ObstacleGradient[p] = barrier.gradient;
+      ObstacleStiffness[p] = barrier.stiffness;
+      Support[p] = barrier.support;
+    }
+    return energy;
+  };
+  return parallelReduce(0, static_cast<long long>(s.size()), ParticleGrain, 0.0, range,
+    [](double a, double b) { return a + b; });
+}
+
+void IncrementalPotential::segmentPass(const ClothState& s)
+{
+  const ClothGrid& g = s.grid;
+  const int nx = g.nx, ny = g.ny;
+  const double sigma = g.spacing;
+  const std::size_t row = static_cast<std::size_t>(nx);
+  const double h = H;
+  const double inertia = 0.5 / (h * h);
+  parallelFor(0, ny, [&](long long rowIndex) {
+    const int i = static_cast<int>(rowIndex);
+    double energy = 0.0;
+    for (int j = 0; j < nx; ++j)
+    {
+      const std::size_t p = g.index(i, j);
+      const Vec3 x{ s.x[p], s.y[p], s.z[p] };
+      const Vec3 moved = x - Vec3{ X0[p], Y0[p], Z0[p] };
+      if (!Fixed[p])
+      {
+        const Vec3 fromPredicted = x - Predicted[p];
+        const Vec3 againstWind = moved - h * Model.wind;
+        energy += inertia * s.mass[p] * dot(fromPredicted, fromPredicted) +
+          (0.5 / h) * (AirCoefficient[p] * dot(againstWind, againstWind) +
+                        Model.viscousDamping * s.mass[p] * dot(moved, moved));
+      }
+      const bool exists[2] = { j + 1 < nx && s.linked(p, p + 1), i + 1 < ny && s.linked(p, p + row) };
+      const std::size_t ends[2] = { p + 1, p + row };
+      for (int k = 0; k < 2; ++k)
+      {
+        Segment& segment = Segments[p][static_cast<std::size_t>(k)];
+        segment = Segment{};
+        if (!exists[k])
+        {
+          continue;
+        }
+        const std::size_t q = ends[k];
+        const Vec3 d = Vec3{ s.x[q], s.y[q], s.z[q] } - x;
+        const double r = norm(d);
+        if (!(r > 0.0) || !std::isfinite(r))
+        {
+          energy = std::numeric_limits<double>::infinity(); // collapsed: outside the domain of R
+          continue;
+        }
+        const SegmentResponse stretch = stretchResponse(r, sigma, Model.c0);
+        const Vec3& u0 = DampingDirection[p][static_cast<std::size_t>(k)];
+        const double c = DampingCoefficient[p][static_cast<std::size_t>(k)];
+        const double closing = dot(u0, Vec3{ s.x[q] - X0[q], s.y[q] - Y0[q], s.z[q] - Z0[q] } - moved);
+        segment.inverseLength = 1.0 / r;
+        segment.unit = segment.inverseLength * d;
+        segment.tension = stretch.force;
+        segment.axial = stretch.stiffness;
+        segment.damping = (c / h) * closing;
+        energy += stretch.energy + (0.5 * c / h) * closing * closing;
+      }
+    }
+    RowEnergy[static_cast<std::size_t>(i)] = energy;
+  });
+}
+
+void IncrementalPotential::centrePass(const ClothState& s)
+{
+  const ClothGrid& g = s.grid;
+  const int nx = g.nx, ny = g.ny;
+  const double sigma = g.spacing;
+  const std::size_t n = s.size();
+  const std::size_t row = static_cast<std::size_t>(nx);
+  const ModelParameters& m = Model;
+  const bool weftLoop = m.bendingHysteresisWeft > 0.0 && s.weftBranch.size() == n;
+  const bool warpLoop = m.bendingHysteresisWarp > 0.0 && s.warpBranch.size() == n;
+  const bool shearLoop = m.shearHysteresis > 0.0 && s.quadrantBranch.size() == 4 * n;
+  const bool shearing = m.shearRigidity > 0.0 || shearLoop;
+  const double quarterCell = 0.25 * sigma * sigma;
+  parallelFor(0, ny, [&](long long rowIndex) {
+    const int i = static_cast<int>(rowIndex);
+    double energy = 0.0;
+    for (int j = 0; j < nx; ++j)
+    {
+      const std::size_t p = g.index(i, j);
+      auto& terms = Terms[p];
+      for (Term& t : terms)
+      {
+        t.active = false;
+      }
+      Arm east, west, north, south;
+      if (j + 1 < nx)
+      {
+        east = { Segments[p][0].unit, Segments[p][0].inverseLength };
+      }
+      if (j > 0)
+      {
+        west = { -1.0 * Segments[p - 1][0].unit, Segments[p - 1][0].inverseLength };
+      }
+      if (i + 1 < ny)
+      {
+        north = { Segments[p][1].unit, Segments[p][1].inverseLength };
+      }
+      if (i > 0)
+      {
+        south = { -1.0 * Segments[p - row][1].unit, Segments[p - row][1].inverseLength };
+      }
+
+      // Hinges: elastic B (1 + e1.e2) and the loop sigma^2 (2HB/2) Phi(K - K0).
+      auto hinge = [&](Term& t, const Arm& a, const Arm& b, double widthShare, double rigidity, bool loop,
+                     double width, const std::vector<double>& branch, const std::vector<double>& seen) {
+        if (!(a.inverseLength > 0.0 && b.inverseLength > 0.0) || (rigidity <= 0.0 && !loop))
+        {
+          return;
+        }
+        const ArmPair pair = armPair(a.unit, a.inverseLength, b.unit, b.inverseLength);
+        t = Term{};
+        t.active = true;
+        t.rigidity = widthShare * rigidity;
+        t.e1 = a.unit;
+        t.e2 = b.unit;
+        t.inverseL1 = a.inverseLength;
+        t.inverseL2 = b.inverseLength;
+        t.onFirst = t.rigidity * pair.cosineGradientFirst();
+        t.onSecond = t.rigidity * pair.cosineGradientSecond();
+        t.cosine = t.rigidity;
+        energy += t.rigidity * (1.0 + pair.cosine);
+        if (loop)
+        {
+          const Vec3& normal = SheetNormal[p];
+          const double half = 0.5 * widthShare * width; // 2HB/2 on this hinge's width, N
+          const double curvature = dot(normal, pair.e1 + pair.e2) / sigma;
+          const BranchPotential loopNow = branchPotential(branch[p], curvature - seen[p], m.bendingHysteresisTransition);
+          // dK/da = (n - (n.e1) e1) / (sigma l1): force sigma^2 half s dK/dx.
+          t.g1 = pair.inverseL1 * (normal - dot(normal, pair.e1) * pair.e1);
+          t.g2 = pair.inverseL2 * (normal - dot(normal, pair.e2) * pair.e2);
+          t.onFirst += (sigma * half * loopNow.branch) * t.g1;
+          t.onSecond += (sigma * half * loopNow.branch) * t.g2;
+          t.outer = half * loopNow.stiffness;
+          t.exactOuter = t.outer;
+          t.normal = sigma * half * loopNow.branch;
+          energy += sigma * sigma * half * loopNow.potential;
+        }
+      };
+      hinge(terms[0], west, east, (i == 0 || i == ny - 1) ? 0.5 : 1.0, m.bendingRigidityWeft, weftLoop,
+        m.bendingHysteresisWeft, s.weftBranch, s.weftCurvatureSeen);
+      hinge(terms[1], south, north, (j == 0 || j == nx - 1) ? 0.5 : 1.0, m.bendingRigidityWarp, warpLoop,
+        m.bendingHysteresisWarp, s.warpBranch, s.warpCurvatureSeen);
+
+      // Quadrants: (sigma^2/4) (G phi^2 / 2 + (2HG/2) Phi(phi - phi0)).
+      if (shearing)
+      {
+        const Arm* arms[4][2] = { { &east, &north }, { &north, &west }, { &west, &south }, { &south, &east } };
+        for (int k = 0; k < 4; ++k)
+        {
+          const Arm& a = *arms[k][0];
+          const Arm& b = *arms[k][1];
+          if (!(a.inverseLength > 0.0 && b.inverseLength > 0.0))
+          {
+            continue;
+          }
+          Term& t = terms[static_cast<std::size_t>(2 + k)];
+          const ArmPair pair = armPair(a.unit, a.inverseLength, b.unit, b.inverseLength);
+          const ShearAngle angle = shearAngle(pair);
+          double generalized = quarterCell * m.shearRigidity * angle.phi; // dU/dphi, N m
+          double stiffness = quarterCell * m.shearRigidity;               // d2U/dphi2
+          energy += 0.5 * quarterCell * m.shearRigidity * angle.phi * angle.phi;
+          if (shearLoop)
+          {
+            const std::size_t slot = 4 * p + static_cast<std::size_t>(k);
+            const double half = 0.5 * m.shearHysteresis;
+            const BranchPotential loopNow = branchPotential(
+              s.quadrantBranch[slot], angle.phi - s.quadrantAngleSeen[slot], m.shearHysteresisTransition);
+            generalized += quarterCell * half * loopNow.branch;
+            stiffness += quarterCell * half * loopNow.stiffness;
+            energy += quarterCell * half * loopNow.potential;
+          }
+          // phi = asin(e1.e2): dphi/dx = grad(e1.e2) / cos(phi).
+          t = Term{};
+          t.active = true;
+          t.e1 = a.unit;
+          t.e2 = b.unit;
+          t.inverseL1 = a.inverseLength;
+          t.inverseL2 = b.inverseLength;
+          t.g1 = pair.cosineGradientFirst();
+          t.g2 = pair.cosineGradientSecond();
+          t.onFirst = (generalized * angle.inverseSine) * t.g1;
+          t.onSecond = (generalized * angle.inverseSine) * t.g2;
+          // U(phi(c)): U'' phi'^2 grad c grad c^T + U' phi'' (the same) + U' phi' Hess c,
+          // phi' = 1 / cos(phi), phi'' = c / cos(phi)^3; Definite keeps the first.
+          const double dPhi = angle.inverseSine;
+          t.outer = stiffness * dPhi * dPhi;
+          t.exactOuter = t.outer + generalized * angle.cosine * dPhi * dPhi * dPhi;
+          t.cosine = generalized * dPhi;
+        }
+      }
+    }
+    RowEnergy[static_cast<std::size_t>(i)] += energy;
+  });
+}
+
+double IncrementalPotential::evaluate(const ClothState& s, Eigen::VectorXd* gradient)
+{
+  segmentPass(s);
+  centrePass(s);
+  double energy = 0.0;
+  for (const double e : RowEnergy)
+  {
+    energy += e;
+  }
+  if (Obstacles && !Obstacles->empty())
+  {
+    energy += obstaclePass(s);
+  }
+  if (Model.contact.selfCollision)
+  {
+    const std::size_t n = s.size();
+    SelfFx.assign(n, 0.0);
+    SelfFy.assign(n, 0.0);
+    SelfFz.assign(n, 0.0);
+    energy += addSelfRepulsion(s, Model, 0.0, 0.0, Self, SelfFx, SelfFy, SelfFz).energy;
+  }
+  if (gradient)
+  {
+    gatherGradient(s, *gradient);
+  }
+  return std::isfinite(energy) ? energy : std::numeric_limits<double>::infinity();
+}
+
+void IncrementalPotential::gatherGradient(const ClothState& s, Eigen::VectorXd& gradient) const
+{
+  const ClothGrid& g = s.grid;
+  const int nx = g.nx, ny = g.ny;
+  const double h = H;
+  const bool self = Model.contact.selfCollision && SelfFx.size() == s.size();
+  if (gradient.size() != 3 * Grid.nodes())
+  {
+    gradient = paddedZero(Grid);
+  }
+  parallelFor(0, ny, [&](long long rowIndex) {
+    const int i = static_cast<int>(rowIndex);
+    for (int j = 0; j < nx; ++j)
+    {
+      const std::size_t p = g.index(i, j);
+      auto out = gradient.segment<3>(3 * Grid.index(i, j));
+      if (Fixed[p])
+      {
+        out.setZero();
+        continue;
+      }
+      const Vec3 x{ s.x[p], s.y[p], s.z[p] };
+      const Vec3 moved = x - Vec3{ X0[p], Y0[p], Z0[p] };
+      Vec3 sum = (s.mass[p] / (h * h)) * (x - Predicted[p]) +
+        (AirCoefficient[p] / h) * (moved - h * Model.wind) + (Model.viscousDamping * s.mass[p] / h) * moved;
+      // Segments: S' u + damping u0 pulls the owner towards its neighbour.
+      auto segment = [&](std::size_t owner, int k, double sign) {
+        const Segment& t = Segments[owner][static_cast<std::size_t>(k)];
+        if (t.inverseLength > 0.0)
+        {
+          sum += sign * (t.tension * t.unit + t.damping * DampingDirection[owner][static_cast<std::size_t>(k)]);
+        }
+      };
+      segment(p, 0, -1.0);
+      segment(p, 1, -1.0);
+      if (j > 0)
+      {
+        segment(p - 1, 0, 1.0);
+      }
+      if (i > 0)
+      {
+        segment(p - static_cast<std::size_t>(nx), 1, 1.0);
+      }
+      // The hinges and quadrants p is a member of.
+      for (const auto& c : Centres)
+      {
+        const int ci = i + c[0], cj = j + c[1];
+        if (ci < 0 || ci >= ny || cj < 0 || cj >= nx)
+        {
+          continue;
+        }
+        const auto& terms = Terms[g.index(ci, cj)];
+        for (int t = 0; t < TermsPerCentre; ++t)
+        {
+          const Term& term = terms[static_cast<std::size_t>(t)];
+          const int role = term.active ? roleIn(t, c[0], c[1]) : -1;
+          if (role == 0)
+          {
+            sum += term.onFirst;
+          }
+          else if (role == 2)
+          {
+            sum += term.onSecond;
+          }
+          else if (role == 1)
+          {
+            sum -= term.onFirst + term.onSecond;
+          }
+        }
+      }
+      if (self)
+      {
+        sum -= Vec3{ SelfFx[p], SelfFy[p], SelfFz[p] };
+      }
+      sum += ObstacleGradient[p];
+      out = toEigen(sum);
+    }
+  });
+}
+
+void IncrementalPotential::assembleHessian(
+  const ClothState& s, BlockStencilMatrix& hessian, HessianForm form) const
+{
+  const ClothGrid& g = s.grid;
+  const int nx = g.nx, ny = g.ny;
+  const double h = H;
+  const bool exact = form == HessianForm::Exact;
+  const bool self = Model.contact.selfCollision && Self.stiffness.size() == s.size();
+  hessian.shape(Grid, crossStencil());
+  parallelFor(0, ny, [&](long long rowIndex) {
+    const int i = static_cast<int>(rowIndex);
+    for (int j = 0; j < nx; ++j)
+    {
+      const std::size_t p = g.index(i, j);
+      const long long node = Grid.index(i, j);
+      // The row in double, stored once at the end.
+      Block3 row[StencilSize];
+      for (Block3& b : row)
+      {
+        b.setZero();
+      }
+      auto add = [&](int di, int dj, const Block3& block) {
+        if (!Fixed[g.index(i + di, j + dj)])
+        {
+          row[stencilSlot(di, dj)] += block;
+        }
+      };
+      auto store = [&] {
+        for (int k = 0; k < StencilSize; ++k)
+        {
+          hessian.setBlock(node, k, row[k]);
+        }
+      };
+      if (Fixed[p])
+      {
+        row[StencilCentre] = Block3::Identity();
+        store();
+        continue;
+      }
+      row[StencilCentre] +=
+        (s.mass[p] / (h * h) + (AirCoefficient[p] + Model.viscousDamping * s.mass[p]) / h) * Block3::Identity();
+      // Segments: C = S'' u u^T + (S'/r)(I - u u^T) + (c/h) u0 u0^T, +C on the
+      // particle, -C to the neighbour; Definite clamps S'/r at >= 0 (a
+      // compressed segment's transverse stiffness is negative).
+      auto segment = [&](std::size_t owner, int k, int di, int dj) {
+        const Segment& t = Segments[owner][static_cast<std::size_t>(k)];
+        if (!(t.inverseLength > 0.0))
+        {
+          return;
+        }
+        const double transverse = (exact ? t.tension : std::max(t.tension, 0.0)) * t.inverseLength;
+        const Eigen::Vector3d u = toEigen(t.unit), u0 = toEigen(DampingDirection[owner][static_cast<std::size_t>(k)]);
+        const Block3 c = (t.axial - transverse) * (u * u.transpose()) + transverse * Block3::Identity() +
+          (DampingCoefficient[owner][static_cast<std::size_t>(k)] / h) * (u0 * u0.transpose());
+        row[StencilCentre] += c;
+        add(di, dj, -c);
+      };
+      if (j + 1 < nx)
+      {
+        segment(p, 0, 0, 1);
+      }
+      if (i + 1 < ny)
+      {
+        segment(p, 1, 1, 0);
+      }
+      if (j > 0)
+      {
+        segment(p - 1, 0, 0, -1);
+      }
+      if (i > 0)
+      {
+        segment(p - static_cast<std::size_t>(nx), 1, -1, 0);
+      }
+      // Hinges and quadrants: row `role` of each term's blocks.
+      for (const auto& c : Centres)
+      {
+        const int ci = i + c[0], cj = j + c[1];
+        if (ci < 0 || ci >= ny || cj < 0 || cj >= nx)
+        {
+          continue;
+        }
+        const std::size_t centre = g.index(ci, cj);
+        const auto& terms = Terms[centre];
+        for (int t = 0; t < TermsPerCentre; ++t)
+        {
+          const Term& term = terms[static_cast<std::size_t>(t)];
+          const int role = term.active ? roleIn(t, c[0], c[1]) : -1;
+          if (role < 0)
+          {
+            continue;
+          }
+          const ArmEndBlocks ends = termBlocks(term, SheetNormal[centre], exact);
+          for (int member = 0; member < 3; ++member)
+          {
+            add(c[0] + TermMembers[t][member][0], c[1] + TermMembers[t][member][1], memberBlock(ends, role, member));
+          }
+        }
+      }
+      // R'' n n^T of the touching pairs and of the obstacles on the particle's
+      // own block.
+      auto addSymmetric = [&](const std::array<double, 6>& k) {
+        Block3 block;
+        block << k[0], k[3], k[4], k[3], k[1], k[5], k[4], k[5], k[2];
+        row[StencilCentre] += block;
+      };
+      if (self)
+      {
+        addSymmetric(Self.stiffness[p]);
+      }
+      addSymmetric(ObstacleStiffness[p]);
+      store();
+    }
+  });
+}
+
+} // namespace cloth

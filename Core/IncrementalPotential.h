@@ -1,0 +1,159 @@
+// The incremental potential of one implicit Euler step (optimization-based
+// implicit Euler: Martin et al. 2011, Gast et al. 2015), which the Newton step
+// (NewtonImplicitEuler.h) minimises over the end positions x of a step of h:
+//
+//   E(x) = sum_p m_p |x_p - xhat_p|^2 / (2 h^2)            inertia and gravity,
+//        + U(x)                                             the cloth's energy,
+//        + sum_segments c |u0.((x_q - x0_q) - (x_p - x0_p))|^2 / (2 h)
+//        + sum_p (c_p / (2 h)) |x_p - x0_p - h w_p|^2       dissipation,
+//
+// xhat = x0 + h v0 + h^2 g, so that grad E = 0 is backward Euler,
+// M (v1 - v0) / h = F(x1, v1), with v1 = (x1 - x0) / h. The terms:
+//   - U: stretch and compression (eq. 6, 7), elastic bending (eq. 11-14) and
+//     shear (eq. 15), and the self-collision repulsion when it is on;
+//   - the hysteresis loops (sections 3.3, 4.2): within the step each hinge's
+//     and quadrant's branch follows the branch rule from the value it had at
+//     the step's start (HysteresisBranch.h, branchPotential), which makes the
+//     loop the potential sigma^2 (2HB/2) Phi(K - K0) in the signed curvature
+//     (the sheet normal held at its start value, as the loop's force is
+//     defined) and (sigma^2 / 4)(2HG/2) Phi(phi - phi0) in the shear angle.
+//     The branches themselves are not changed here: after the step the force
+//     assembly advances them to the accepted positions with the same rule;
+//   - velocity-dependent forces written as dissipation potentials with their
+//     coefficients held at the step's start: the stretch damping (section 4.1)
+//     of each segment along its start direction u0, the air drag (eq. 21) as
+//     C3 a |n0.U0| (the isotropic part of its dF/dv, U0 = wind - v0 at the
+//     start; w_p the wind) and the viscous damping alpha m_p.
+// Pinned particles (and the points outside a cut specimen) are not unknowns.
+//
+// The Hessian is assembled into the fixed 13-point block pattern (GridStencil.h)
+// and made positive semi-definite term by term, as the semi-implicit step's
+// Definite form (ForceJacobian.h): the stretch's axial d2S/dr2 u u^T with its
+// transverse part (dS/dr / r)(I - u u^T) clamped at >= 0; Gauss-Newton for
+// bending (U = (B/2)|e1 + e2|^2), shear, and the loops (Phi'' grad K grad K^T),
+// dropping the curvature of K and phi; the repulsion's R'' n n^T on each
+// particle's own block. With the mass term the matrix is positive definite.
+//
+// Three passes over the grid rows, each writing only its own particles' data
+// (segments; hinges and quadrants at their centre; per-particle gather), so
+// the result does not depend on the thread count.
+#pragma once
+
+#include "BlockStencilMatrix.h"
+#include "ClothState.h"
+#include "ForceAssembly.h"
+#include "Obstacle.h"
+#include "SimulationParameters.h"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace cloth
+{
+
+class IncrementalPotential
+{
+public:
+  /// Holds the start of a step of h (s) from `state`, whose forces `forces`
+  /// (computeForces or advanceHysteresisAndComputeForces) are at the same
+  /// positions: their segment directions and sheet normals are used, as are
+  /// the state's hysteresis branches. The obstacles (kept by reference for the
+  /// step) must be where they are at the step's end; moves are checked against
+  /// them from the start positions.
+  void begin(const ClothState& state, const ForceField& forces, const ModelParameters& model, double h,
+    const ObstacleSet& obstacles);
+
+  /// E (J) at the positions of `state` (the other fields as at begin), and its
+  /// gradient (N, a padded vector, zero at fixed particles) when one is given.
+  /// +infinity when a segment has collapsed to zero length or a value is not
+  /// finite. Keeps what assembleHessian needs.
+  double evaluate(const ClothState& state, Eigen::VectorXd* gradient);
+
+  /// Which Hessian assembleHessian builds: the positive definite one that
+  /// Newton's method solves with, or the exact second derivatives of E (for
+  /// the tests against finite differences; indefinite in general).
+  enum class HessianForm
+  {
+    Definite,
+    Exact
+  };
+
+  /// The Hessian (N/m) at the positions of the last evaluate, with the rows and
+  /// columns of fixed particles the identity's.
+  void assembleHessian(
+    const ClothState& state, BlockStencilMatrix& hessian, HessianForm form = HessianForm::Definite) const;
+
+  /// The normal force (N) the obstacles exert on each particle at the last
+  /// evaluate: the friction's normal force (ObstacleContact.h).
+  const std::vector<double>& obstacleSupport() const { return Support; }
+
+  const PaddedGrid& grid() const { return Grid; }
+  /// Per grid point (i * nx + j): 1 where the particle is not an unknown.
+  const std::vector<std::uint8_t>& fixed() const { return Fixed; }
+  double timeStep() const { return H; }
+
+  /// One segment at the trial positions: from its particle to the east (0) or
+  /// north (1) neighbour.
+  struct Segment
+  {
+    Vec3 unit;                // from the particle to its neighbour
+    double inverseLength = 0; // 1/m; 0 where there is no segment
+    double tension = 0;       // dS/dr, N
+    double axial = 0;         // d2S/dr2, N/m
+    double damping = 0;       // the dissipation's force along u0, N
+  };
+  /// A three-particle term at its centre: a hinge or a quadrant, its members
+  /// the first end, the centre and the second end.
+  struct Term
+  {
+    bool active = false;
+    Vec3 onFirst, onSecond; // dE/dx of the two ends, N (the centre: minus their sum)
+    Vec3 e1, e2;            // the arms' unit vectors
+    double inverseL1 = 0, inverseL2 = 0;
+    Vec3 g1, g2; // the gradient of the term's deformation (K or e1.e2) in the ends
+    // Definite form: outer G G^T, G = (g1, -(g1 + g2), g2), plus (hinges)
+    // elastic bending's Gauss-Newton part rigidity J^T J, J = d(e1 + e2)/dx.
+    double outer = 0;    // N/m per unit of g^2
+    double rigidity = 0; // N m
+    // Exact form: exactOuter G G^T + cosine Hess(e1.e2) + normal Hess(n.e1 + n.e2).
+    double exactOuter = 0;
+    double cosine = 0; // N m
+    double normal = 0; // N m
+  };
+  static constexpr int TermsPerCentre = 6; // weft hinge, warp hinge, 4 quadrants
+
+private:
+  /// Energies into RowEnergy; pass 0 writes, pass 1 adds.
+  void segmentPass(const ClothState& state);
+  void centrePass(const ClothState& state);
+  /// The obstacles' repulsion on every free particle (ObstacleBarrier.h); its
+  /// energy, +infinity when a move crosses a surface.
+  double obstaclePass(const ClothState& state);
+  void gatherGradient(const ClothState& state, Eigen::VectorXd& gradient) const;
+
+  ModelParameters Model;
+  double H = 0.0;
+  PaddedGrid Grid;
+  std::vector<std::uint8_t> Fixed;
+  std::vector<double> X0, Y0, Z0;       // start positions, m
+  std::vector<Vec3> Predicted;          // xhat, m
+  std::vector<std::array<Vec3, 2>> DampingDirection; // u0 of the east and north segments
+  std::vector<std::array<double, 2>> DampingCoefficient; // c of each, kg/s
+  std::vector<double> AirCoefficient;   // C3 a |n0.U0|, kg/s
+  std::vector<Vec3> SheetNormal;        // n0 at each hinge centre (bending loops)
+  std::vector<std::array<Segment, 2>> Segments;
+  std::vector<std::array<Term, TermsPerCentre>> Terms;
+  std::vector<double> RowEnergy;
+  const ObstacleSet* Obstacles = nullptr;
+  std::vector<double> Clearance;        // free distance around each start position, m
+  std::vector<Vec3> ObstacleGradient;   // N
+  std::vector<std::array<double, 6>> ObstacleStiffness; // N/m
+  std::vector<double> Support;          // N
+  SelfContacts Self;
+  std::vector<double> SelfFx, SelfFy, SelfFz;
+};
+
+} // namespace cloth

@@ -1,0 +1,106 @@
+// Geometric multigrid on the particle grid, used as the preconditioner of the
+// conjugate gradients that solve each Newton iteration's system
+// (NewtonImplicitEuler.h), so that the iterations do not grow with the grid.
+//   - Levels: the grid coarsens by 2 in each direction that has more than 3
+//     points (65 -> 33 -> 17 -> 9 -> 5), coarse point A on fine point
+//     min(2A, n - 1), until at most MaxCoarsestNodes are left.
+//   - Prolongation P: bilinear, per coordinate (a 3-vector per node), zero on
+//     the fixed nodes (pinned particles, points outside a cut specimen), so a
+//     correction never moves them.
+//   - Coarse operators: Galerkin, A_c = P^T A P, on the 5 x 5 block stencil that
+//     this product gives from the fine 13-point one; a coarse node all of whose
+//     fine nodes are fixed gets the identity.
+//   - Smoother: block (3 x 3) Gauss-Seidel, coloured by bands of four grid rows
+//     (the stencil reaches two rows, so bands of one colour never couple) and
+//     run in parallel over the bands; forward before the coarse correction and
+//     backward after it, so the V-cycle is a symmetric positive definite
+//     preconditioner, as conjugate gradients need.
+//   - Coarsest level: a dense (pivoted LDL^T) factorisation.
+// The bands and their order depend only on the grid, so the result does not
+// depend on the thread count.
+#pragma once
+
+#include "BlockStencilMatrix.h"
+
+#include <Eigen/Dense>
+
+#include <cstdint>
+#include <vector>
+
+namespace cloth
+{
+
+class Multigrid
+{
+public:
+  /// Largest coarsest level, in nodes: its dense factorisation then costs less
+  /// than a smoothing sweep of the fine level.
+  static constexpr int MaxCoarsestNodes = 36;
+
+  /// Builds the hierarchy for the fine matrix (kept by reference until the next
+  /// setup; its fixed nodes' rows must be the identity's and their columns
+  /// zero) and the fixed flags of its grid points (i * nx + j, 1: fixed).
+  void setup(const BlockStencilMatrix& fine, const std::vector<std::uint8_t>& fixed);
+
+
+  /// z = M^-1 r by one V-cycle (padded vectors of the fine grid).
+  void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z);
+
+  int levels() const { return static_cast<int>(Levels.size()) + 1; }
+  /// The grid of level l (0 = fine).
+  PaddedGrid grid(int level) const;
+
+  /// Gauss-Seidel sweeps before and after each coarse correction.
+  int sweeps = 1;
+
+private:
+  /// Prolongation from a coarse to a fine direction: the coarse parents
+  /// (at most two) of each fine index and their weights, and the children of
+  /// each coarse index with theirs.
+  struct Transfer
+  {
+    struct Link
+    {
+      int index;
+      double weight;
+    };
+    std::vector<std::array<Link, 2>> parents; // per fine index; weight 0: unused
+    std::vector<std::vector<Link>> children;  // per coarse index
+  };
+
+  /// A coarse level: its operator, the transfer from it to the next finer
+  /// level, and its work vectors.
+  struct Level
+  {
+    BlockStencilMatrix a;
+    Transfer rows, columns; // along i (ny) and j (nx)
+    std::vector<std::uint8_t> fixed; // per padded node of this level
+    std::vector<Block3> inverseDiagonal;
+    Eigen::VectorXd b, x, r;
+  };
+
+  void buildStructure(const PaddedGrid& fine, const std::vector<std::uint8_t>& fixed);
+  void galerkin(const BlockStencilMatrix& fine, const std::vector<std::uint8_t>& fineFixed, Level& coarse);
+  void factorCoarsest();
+  void smooth(const BlockStencilMatrix& a, const std::vector<Block3>& inverseDiagonal,
+    const std::vector<std::uint8_t>& fixed, const Eigen::VectorXd& b, Eigen::VectorXd& x, bool forward) const;
+  void vcycle(int level, const Eigen::VectorXd& b, Eigen::VectorXd& x);
+
+  const BlockStencilMatrix* Fine = nullptr;
+  PaddedGrid FineGrid;
+  std::vector<std::uint8_t> FineFixed; // per padded fine node
+  std::vector<std::uint8_t> FixedKey;  // the fixed flags the structure was built for
+  std::vector<Block3> FineInverseDiagonal;
+  Eigen::VectorXd FineResidual;
+  std::vector<Level> Levels; // Levels[l - 1] is level l
+  // Pivoted LDL^T: robust where rounding leaves the coarsest matrix only
+  // semi-definite.
+  Eigen::LDLT<Eigen::MatrixXd> Coarsest;
+  std::vector<long long> CoarsestNodes; // padded nodes of the coarsest level's points
+};
+
+/// Inverses of the diagonal blocks of a (each symmetric positive definite, or
+/// the identity for a fixed node), per padded node.
+void invertDiagonalBlocks(const BlockStencilMatrix& a, std::vector<Block3>& inverse);
+
+} // namespace cloth
