@@ -97,18 +97,26 @@ DC and the number of nodes (folds).
   --pinning NAME            none | corners | edge (default corners)
   --duration S              simulated time, s (default 2)
   --output-interval S       time between written frames, s (default 0.04)
-  --integrator NAME         explicit-euler (default) | semi-implicit-euler |
-                            leapfrog | rk4 (section 3.5; see README, "Integrators")
+  --integrator NAME         implicit-euler-newton (default) | explicit-euler |
+                            semi-implicit-euler | leapfrog | rk4 (section 3.5;
+                            see README, "Integrators")
   --solver NAME             semi-implicit step's linear solver: cg (default,
                             conjugate gradients) | gauss-seidel
   --solver-tolerance R      relative residual of that solve (default 1e-6)
-  --solver-max-iterations N CG iterations or Gauss-Seidel sweeps (default 500)
+  --solver-max-iterations N CG iterations or Gauss-Seidel sweeps per solve
+                            (default 500; also each Newton iteration's CG)
   --max-strain-change E     semi-implicit step: largest strain change per step
                             (default 0.01)
+  --newton-tolerance R      implicit-euler-newton: stop when a Newton step moves
+                            no particle more than R x spacing (default 1e-2)
+  --newton-max-iterations N Newton iterations before a step is retried with half
+                            the step (default 40)
+  --newton-solver-tolerance R  relative residual of each Newton iteration's
+                            multigrid-preconditioned CG (default 0.1)
   --cfl C                   Courant number in (0, 1] (default 0.5; explicit
                             methods)
-  --min-dt S, --max-dt S    time step bounds, s (default 1e-8, 1e-3)
-  --threads N               OpenMP threads (default: all cores)
+  --min-dt S, --max-dt S    time step bounds, s (default 1e-8, 0.04)
+  --threads N               threads (default: OMP_NUM_THREADS, else all cores)
   --output FILE.pvd         where to write (default results/<scene>.pvd)
   --no-output               simulate without writing files
   --quiet                   no progress lines on stderr
@@ -124,8 +132,8 @@ options and --threads; writes no files):
   --segments N              particle spacings along the overhang (default 24)
 
 Progress goes to stderr; the last line on stdout is one JSON object with
-particles, integrator, steps, solver_iterations (semi-implicit step: CG
-iterations or Gauss-Seidel sweeps in all), rejected_steps, simulated_s, wall_s,
+particles, integrator, steps, solver_iterations (implicit steps: CG iterations
+or Gauss-Seidel sweeps in all), newton_iterations, rejected_steps, simulated_s, wall_s,
 particle_steps_per_s, max_strain, min_z, contact_count,
 min_obstacle_distance_m (drapes), drape_coefficient and drape_nodes (cusick).
 )";
@@ -374,7 +382,8 @@ Options parse(int argc, char* argv[], vtkClothSimulation* source)
       const std::string& name = value(a);
       const std::pair<const char*, int> integrators[] = { { "explicit-euler", vtkClothSimulation::EXPLICIT_EULER },
         { "semi-implicit-euler", vtkClothSimulation::SEMI_IMPLICIT_EULER },
-        { "leapfrog", vtkClothSimulation::LEAPFROG }, { "rk4", vtkClothSimulation::RUNGE_KUTTA_4 } };
+        { "leapfrog", vtkClothSimulation::LEAPFROG }, { "rk4", vtkClothSimulation::RUNGE_KUTTA_4 },
+        { "implicit-euler-newton", vtkClothSimulation::IMPLICIT_EULER_NEWTON } };
       source->SetIntegrator(namedChoice(a, name, integrators));
     }
     else if (a == "--solver")
@@ -394,6 +403,18 @@ Options parse(int argc, char* argv[], vtkClothSimulation* source)
     else if (a == "--max-strain-change")
     {
       source->SetMaxStrainChange(parseNumber(a, value(a)));
+    }
+    else if (a == "--newton-tolerance")
+    {
+      source->SetNewtonTolerance(parseNumber(a, value(a)));
+    }
+    else if (a == "--newton-max-iterations")
+    {
+      source->SetNewtonMaxIterations(parseInteger(a, value(a)));
+    }
+    else if (a == "--newton-solver-tolerance")
+    {
+      source->SetNewtonSolverTolerance(parseNumber(a, value(a)));
     }
     else if (a == "--cfl")
     {
@@ -770,6 +791,7 @@ int main(int argc, char* argv[])
             << jsonString(cloth::integratorName(static_cast<cloth::Integrator>(source->GetIntegrator())))
             << ", \"steps\": " << static_cast<long long>(steps)
             << ", \"solver_iterations\": " << static_cast<long long>(fieldValue(last, "SolverIterationsTotal"))
+            << ", \"newton_iterations\": " << static_cast<long long>(fieldValue(last, "NewtonIterationsTotal"))
             << ", \"rejected_steps\": " << static_cast<long long>(fieldValue(last, "RejectedSteps"))
             << ", \"frames\": " << reporter.times.size()
             << ", \"simulated_s\": " << jsonNumber(fieldValue(last, "SimulationTime"))

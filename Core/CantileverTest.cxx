@@ -65,7 +65,13 @@ CantileverResult runCantileverTest(
   strip.nx = test.segments + 2; // two clamped columns
   strip.ny = test.rows;
   strip.spacing = test.overhang / test.segments;
-  Simulation sim(strip, relaxing, control);
+  // The reading needs every particle in balance to 0.1 % of its weight; an
+  // implicit Euler (Newton) step stopped at the usual NewtonTolerance leaves
+  // about that much (tol sigma m / h^2 against m g), so the relaxation solves
+  // its steps ten times tighter at least.
+  StepControl relaxation = control;
+  relaxation.newtonTolerance = std::min(control.newtonTolerance, 1e-3);
+  Simulation sim(strip, relaxing, relaxation);
   CantileverResult result;
   result.expectedBendingLength = expectedBendingLength(model);
 

@@ -1,17 +1,35 @@
 // Preconditioned conjugate gradients for the symmetric positive definite systems
 // of the implicit steps, on any matrix and preconditioner given as operations:
 // the semi-implicit step's Jacobi-preconditioned solve (LinearSolve.h) and the
-// Newton step's multigrid-preconditioned one (Multigrid.h). Vector operations
-// are serial, in a fixed order (deterministic whatever the thread count); the
-// matrix products and the preconditioner parallelise themselves.
+// Newton step's multigrid-preconditioned one (Multigrid.h). The vector
+// operations run in parallel over fixed chunks, their dot products folded in
+// chunk order (deterministic whatever the thread count), the updates of x and
+// r fused with the residual's norm; the matrix products and the preconditioner
+// parallelise themselves.
 #pragma once
+
+#include "Parallel.h"
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cmath>
 
 namespace cloth
 {
+
+namespace detail
+{
+/// Entries per chunk of the solver's vector operations.
+constexpr long long VectorGrain = 8192;
+
+inline double parallelDot(const Eigen::VectorXd& a, const Eigen::VectorXd& b)
+{
+  return parallelReduce(0, a.size(), VectorGrain, 0.0,
+    [&](long long first, long long last) { return a.segment(first, last - first).dot(b.segment(first, last - first)); },
+    [](double u, double v) { return u + v; });
+}
+} // namespace detail
 
 struct SolveReport
 {
@@ -28,7 +46,7 @@ SolveReport preconditionedConjugateGradient(Multiply&& multiply, Precondition&& 
   const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, int maxIterations)
 {
   SolveReport report;
-  const double bNorm2 = b.squaredNorm();
+  const double bNorm2 = detail::parallelDot(b, b);
   if (bNorm2 == 0.0)
   {
     x.setZero();
@@ -41,32 +59,43 @@ SolveReport preconditionedConjugateGradient(Multiply&& multiply, Precondition&& 
   Eigen::VectorXd r = Eigen::VectorXd::Zero(b.size()), z = r, p = r, ap = r;
   multiply(x, ap);
   r = b - ap;
-  double rNorm2 = r.squaredNorm();
+  double rNorm2 = detail::parallelDot(r, r);
   if (rNorm2 > threshold)
   {
     precondition(r, z);
     p = z;
-    double rz = r.dot(z);
+    double rz = detail::parallelDot(r, z);
     while (report.iterations < maxIterations)
     {
       multiply(p, ap);
-      const double curvature = p.dot(ap);
+      const double curvature = detail::parallelDot(p, ap);
       if (!(curvature > 0.0))
       {
         break; // not positive definite along p (or NaN): report, do not divide
       }
       const double alpha = rz / curvature;
-      x += alpha * p;
-      r -= alpha * ap;
+      // x += alpha p, r -= alpha A p, and |r|^2 in one pass.
+      rNorm2 = parallelReduce(0, b.size(), detail::VectorGrain, 0.0,
+        [&](long long first, long long last) {
+          const Eigen::Index n = last - first;
+          x.segment(first, n) += alpha * p.segment(first, n);
+          r.segment(first, n) -= alpha * ap.segment(first, n);
+          return r.segment(first, n).squaredNorm();
+        },
+        [](double u, double v) { return u + v; });
       ++report.iterations;
-      rNorm2 = r.squaredNorm();
       if (rNorm2 <= threshold)
       {
         break;
       }
       precondition(r, z);
-      const double rzNext = r.dot(z);
-      p = z + (rzNext / rz) * p;
+      const double rzNext = detail::parallelDot(r, z);
+      const double beta = rzNext / rz;
+      parallelFor(0, (b.size() + detail::VectorGrain - 1) / detail::VectorGrain, [&](long long chunk) {
+        const Eigen::Index first = chunk * detail::VectorGrain;
+        const Eigen::Index n = std::min<Eigen::Index>(detail::VectorGrain, b.size() - first);
+        p.segment(first, n) = z.segment(first, n) + beta * p.segment(first, n);
+      });
       rz = rzNext;
     }
   }

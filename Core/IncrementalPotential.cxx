@@ -55,21 +55,56 @@ int roleIn(int t, int dci, int dcj)
   return -1;
 }
 
-/// A term's second derivatives in its two arm ends, in the Definite or the
-/// Exact form (IncrementalPotential.h, Term).
-ArmEndBlocks termBlocks(const IncrementalPotential::Term& t, const Vec3& sheetNormal, bool exact)
+/// Which arm-end blocks of a term a row needs: F_aa, F_ab (with F_ba, its
+/// transpose), F_bb.
+struct NeededBlocks
 {
-  const Arms arms(t.e1, t.inverseL1, t.e2, t.inverseL2);
+  bool aa = false, ab = false, bb = false;
+};
+
+/// A term's second derivatives in its two arm ends, in the Definite or the
+/// Exact form (IncrementalPotential.h, Term); of the Definite form only the
+/// blocks a row needs.
+ArmEndBlocks termBlocks(const IncrementalPotential::Term& t, const Vec3& sheetNormal, bool exact, NeededBlocks need)
+{
   ArmEndBlocks blocks;
-  addScaled(blocks, exact ? t.exactOuter : t.outer, outer(toEigen(t.g1), toEigen(t.g2)));
   if (!exact)
   {
-    if (t.rigidity > 0.0)
+    // s g g^T + B J^T J, J = (P1 / l1, P2 / l2): P1 P1 = P1, and
+    // P1 P2 = I - e1 e1^T - e2 e2^T + (e1.e2) e1 e2^T.
+    const Eigen::Vector3d g1 = toEigen(t.g1), g2 = toEigen(t.g2);
+    const Eigen::Vector3d e1 = toEigen(t.e1), e2 = toEigen(t.e2);
+    const double b = t.rigidity;
+    if (need.aa)
     {
-      addScaled(blocks, t.rigidity, bendVectorGaussNewton(arms));
+      blocks.aa = t.outer * (g1 * g1.transpose());
+      if (b > 0.0)
+      {
+        blocks.aa += (b * t.inverseL1 * t.inverseL1) * (Block3::Identity() - e1 * e1.transpose());
+      }
+    }
+    if (need.bb)
+    {
+      blocks.bb = t.outer * (g2 * g2.transpose());
+      if (b > 0.0)
+      {
+        blocks.bb += (b * t.inverseL2 * t.inverseL2) * (Block3::Identity() - e2 * e2.transpose());
+      }
+    }
+    if (need.ab)
+    {
+      blocks.ab = t.outer * (g1 * g2.transpose());
+      if (b > 0.0)
+      {
+        blocks.ab += (b * t.inverseL1 * t.inverseL2) * (Block3::Identity() - e1 * e1.transpose() -
+                                                         e2 * e2.transpose() + e1.dot(e2) * (e1 * e2.transpose()));
+      }
+      blocks.ba = blocks.ab.transpose();
     }
     return blocks;
   }
+  const Arms arms(t.e1, t.inverseL1, t.e2, t.inverseL2);
+  addScaled(blocks, t.exactOuter, outer(toEigen(t.g1), toEigen(t.g2)));
   if (t.cosine != 0.0)
   {
     addScaled(blocks, t.cosine, cosineHessian(arms));
@@ -81,6 +116,63 @@ ArmEndBlocks termBlocks(const IncrementalPotential::Term& t, const Vec3& sheetNo
     blocks.bb += t.normal * unitDotHessian(arms.e2, arms.inverseL2, n);
   }
   return blocks;
+}
+
+/// For each centre around a particle (Centres) and term there: the particle's
+/// role (-1: not a member), which members' blocks its row keeps (the centre and
+/// those after it in row-major order; BlockStencilMatrix.h stores the others as
+/// their mirrors' transposes), and the arm-end blocks those need.
+struct RowTerms
+{
+  int role[5][IncrementalPotential::TermsPerCentre];
+  bool member[5][IncrementalPotential::TermsPerCentre][3];
+  NeededBlocks need[5][IncrementalPotential::TermsPerCentre];
+};
+
+const RowTerms& rowTerms()
+{
+  static const RowTerms table = [] {
+    RowTerms r{};
+    for (int c = 0; c < 5; ++c)
+    {
+      for (int t = 0; t < IncrementalPotential::TermsPerCentre; ++t)
+      {
+        const int role = roleIn(t, Centres[c][0], Centres[c][1]);
+        r.role[c][t] = role;
+        if (role < 0)
+        {
+          continue;
+        }
+        bool kept[3];
+        for (int m = 0; m < 3; ++m)
+        {
+          const int di = Centres[c][0] + TermMembers[t][m][0], dj = Centres[c][1] + TermMembers[t][m][1];
+          kept[m] = di > 0 || (di == 0 && dj >= 0);
+          r.member[c][t][m] = kept[m];
+        }
+        // Members 0, 1, 2 are a, o, b (memberBlock's sums).
+        NeededBlocks& n = r.need[c][t];
+        if (role == 0)
+        {
+          n.aa = kept[0] || kept[1];
+          n.ab = kept[1] || kept[2];
+        }
+        else if (role == 2)
+        {
+          n.bb = kept[2] || kept[1];
+          n.ab = kept[0] || kept[1];
+        }
+        else
+        {
+          n.aa = kept[0] || kept[1];
+          n.bb = kept[2] || kept[1];
+          n.ab = kept[0] || kept[1] || kept[2];
+        }
+      }
+    }
+    return r;
+  }();
+  return table;
 }
 
 /// Block (role, member) of a term from its arm-end blocks; members 0, 1, 2 are
@@ -113,8 +205,8 @@ struct Arm
 
 } // namespace
 
-void IncrementalPotential::begin(
-  const ClothState& s, const ForceField& forces, const ModelParameters& model, double h, const ObstacleSet& obstacles)
+void IncrementalPotential::begin(const ClothState& s, const ForceField& forces, const ModelParameters& model,
+  double h, const ObstacleSet& obstacles, const std::vector<double>& contactForce)
 {
   Model = model;
   H = h;
@@ -136,11 +228,22 @@ void IncrementalPotential::begin(
   Terms.resize(n);
   RowEnergy.assign(static_cast<std::size_t>(g.ny), 0.0);
   Clearance.assign(n, 0.0);
+  CarriedStart.resize(n);
   ObstacleGradient.assign(n, Vec3{});
   ObstacleStiffness.assign(n, {});
   Support.assign(n, 0.0);
+  FrictionForce.assign(n, 0.0);
+  FrictionNormal.assign(n, Vec3{});
+  FrictionVelocity.assign(n, Vec3{});
+  const bool friction = contactForce.size() == n &&
+    (model.contact.staticFriction > 0.0 || model.contact.kineticFriction > 0.0);
   // Beyond this a move is checked for crossing a surface (obstaclePass).
   const double clearanceReach = std::max(4.0 * g.spacing, 2.0 * model.contact.thickness);
+  double obstacleSpeed = 0.0; // m/s
+  for (const auto& obstacle : obstacles)
+  {
+    obstacleSpeed = std::max(obstacleSpeed, obstacle->speedMax());
+  }
 
   const Vec3 gravityDrop = (h * h) * model.gravity;
   parallelFor(0, static_cast<long long>(n), [&](long long q) {
@@ -173,9 +276,34 @@ void IncrementalPotential::begin(
       const Vec3 relativeWind = model.wind - Vec3{ s.vx[p], s.vy[p], s.vz[p] };
       AirCoefficient[p] = model.c3 * (s.mass[p] / model.arealDensity) * std::abs(dot(normal, relativeWind));
     }
+    CarriedStart[p] = x0;
     if (!obstacles.empty() && !Fixed[p])
     {
-      Clearance[p] = obstacleClearance(obstacles, x0, clearanceReach);
+      if (obstacleSpeed > 0.0)
+      {
+        CarriedStart[p] = carriedWithSurface(obstacles, x0, h, model.contact.thickness + h * obstacleSpeed);
+      }
+      Clearance[p] = obstacleClearance(obstacles, CarriedStart[p], clearanceReach);
+      if (friction && contactForce[p] > 0.0)
+      {
+        // The surface the particle rests on: the nearest within twice the thickness.
+        SurfacePoint best;
+        best.distance = std::numeric_limits<double>::infinity();
+        for (const auto& obstacle : obstacles)
+        {
+          SurfacePoint sp;
+          if (obstacle->nearest(x0, 2.0 * model.contact.thickness, sp) && sp.distance < best.distance)
+          {
+            best = sp;
+          }
+        }
+        if (std::isfinite(best.distance))
+        {
+          FrictionForce[p] = contactForce[p];
+          FrictionNormal[p] = best.normal;
+          FrictionVelocity[p] = best.velocity;
+        }
+      }
     }
   }, ParticleGrain);
 }
@@ -196,16 +324,31 @@ double IncrementalPotential::obstaclePass(const ClothState& s)
       }
       const Vec3 x{ s.x[p], s.y[p], s.z[p] };
       const Vec3 start{ X0[p], Y0[p], Z0[p] };
-      if (norm(x - start) > Clearance[p] && !obstaclePathClear(*Obstacles, start, x, 1e-3 * thickness))
+      if (norm(x - CarriedStart[p]) > Clearance[p] &&
+        !obstaclePathClear(*Obstacles, CarriedStart[p], x, 1e-3 * thickness))
       {
         energy = std::numeric_limits<double>::infinity();
         continue;
       }
-      const BarrierResponse barrier = obstacleBarrier(*Obstacles, x, thickness, Model.c0);
+      const double k = ContactStiffness * s.mass[p] / (H * H);
+      const BarrierResponse barrier = obstacleBarrier(*Obstacles, x, thickness, k);
       energy += barrier.energy;
       ObstacleGradient[p] = barrier.gradient;
-      ObstacleStiffness[p] = barrier.stiffness;
       Support[p] = barrier.support;
+      ObstacleStiffness[p] = barrier.stiffness;
+      if (FrictionForce[p] > 0.0)
+      {
+        // The slip: the motion along the surface relative to it over the step.
+        const Vec3 slip = (x - start) - H * FrictionVelocity[p];
+        const FrictionResponse f = contactFriction(slip, FrictionNormal[p], FrictionForce[p],
+          Model.contact.staticFriction, Model.contact.kineticFriction, FrictionCreep * H);
+        energy += f.energy;
+        ObstacleGradient[p] += f.gradient;
+        for (int k = 0; k < 6; ++k)
+        {
+          ObstacleStiffness[p][static_cast<std::size_t>(k)] += f.stiffness[static_cast<std::size_t>(k)];
+        }
+      }
     }
     return energy;
   };
@@ -544,7 +687,10 @@ void IncrementalPotential::assembleHessian(
       auto store = [&] {
         for (int k = 0; k < StencilSize; ++k)
         {
-          hessian.setBlock(node, k, row[k]);
+          if (hessian.isUpperOrCentre(k)) // the others are their mirrors' transposes
+          {
+            hessian.setBlock(node, k, row[k]);
+          }
         }
       };
       if (Fixed[p])
@@ -569,7 +715,10 @@ void IncrementalPotential::assembleHessian(
         const Block3 c = (t.axial - transverse) * (u * u.transpose()) + transverse * Block3::Identity() +
           (DampingCoefficient[owner][static_cast<std::size_t>(k)] / h) * (u0 * u0.transpose());
         row[StencilCentre] += c;
-        add(di, dj, -c);
+        if (di > 0 || (di == 0 && dj > 0)) // the lower one is its mirror's transpose
+        {
+          add(di, dj, -c);
+        }
       };
       if (j + 1 < nx)
       {
@@ -587,9 +736,11 @@ void IncrementalPotential::assembleHessian(
       {
         segment(p - static_cast<std::size_t>(nx), 1, -1, 0);
       }
-      // Hinges and quadrants: row `role` of each term's blocks.
-      for (const auto& c : Centres)
+      // Hinges and quadrants: row `role` of each term's blocks, those the row keeps.
+      const RowTerms& table = rowTerms();
+      for (int centreIndex = 0; centreIndex < 5; ++centreIndex)
       {
+        const int* c = Centres[centreIndex];
         const int ci = i + c[0], cj = j + c[1];
         if (ci < 0 || ci >= ny || cj < 0 || cj >= nx)
         {
@@ -600,15 +751,34 @@ void IncrementalPotential::assembleHessian(
         for (int t = 0; t < TermsPerCentre; ++t)
         {
           const Term& term = terms[static_cast<std::size_t>(t)];
-          const int role = term.active ? roleIn(t, c[0], c[1]) : -1;
-          if (role < 0)
+          const int role = table.role[centreIndex][t];
+          if (!term.active || role < 0)
           {
             continue;
           }
-          const ArmEndBlocks ends = termBlocks(term, SheetNormal[centre], exact);
+          const bool* kept = table.member[centreIndex][t];
+          if (!exact && !(term.rigidity > 0.0))
+          {
+            // A rank-one term (a quadrant, a loop-only hinge): s G_role G_member^T.
+            const Eigen::Vector3d g[3] = { toEigen(term.g1), -toEigen(term.g1 + term.g2), toEigen(term.g2) };
+            const Eigen::Vector3d scaled = term.outer * g[role];
+            for (int member = 0; member < 3; ++member)
+            {
+              if (kept[member])
+              {
+                add(c[0] + TermMembers[t][member][0], c[1] + TermMembers[t][member][1],
+                  scaled * g[member].transpose());
+              }
+            }
+            continue;
+          }
+          const ArmEndBlocks ends = termBlocks(term, SheetNormal[centre], exact, table.need[centreIndex][t]);
           for (int member = 0; member < 3; ++member)
           {
-            add(c[0] + TermMembers[t][member][0], c[1] + TermMembers[t][member][1], memberBlock(ends, role, member));
+            if (kept[member])
+            {
+              add(c[0] + TermMembers[t][member][0], c[1] + TermMembers[t][member][1], memberBlock(ends, role, member));
+            }
           }
         }
       }

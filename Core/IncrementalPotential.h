@@ -10,7 +10,8 @@
 // xhat = x0 + h v0 + h^2 g, so that grad E = 0 is backward Euler,
 // M (v1 - v0) / h = F(x1, v1), with v1 = (x1 - x0) / h. The terms:
 //   - U: stretch and compression (eq. 6, 7), elastic bending (eq. 11-14) and
-//     shear (eq. 15), and the self-collision repulsion when it is on;
+//     shear (eq. 15), the self-collision repulsion when it is on, and the
+//     obstacles' contact penalty (ObstacleBarrier.h);
 //   - the hysteresis loops (sections 3.3, 4.2): within the step each hinge's
 //     and quadrant's branch follows the branch rule from the value it had at
 //     the step's start (HysteresisBranch.h, branchPotential), which makes the
@@ -19,6 +20,8 @@
 //     defined) and (sigma^2 / 4)(2HG/2) Phi(phi - phi0) in the shear angle.
 //     The branches themselves are not changed here: after the step the force
 //     assembly advances them to the accepted positions with the same rule;
+//   - contact with obstacles: a penalty below the thickness and the smoothed
+//     Coulomb friction with the last step's normal force (ObstacleBarrier.h);
 //   - velocity-dependent forces written as dissipation potentials with their
 //     coefficients held at the step's start: the stretch damping (section 4.1)
 //     of each segment along its start direction u0, the air drag (eq. 21) as
@@ -31,8 +34,8 @@
 // Definite form (ForceJacobian.h): the stretch's axial d2S/dr2 u u^T with its
 // transverse part (dS/dr / r)(I - u u^T) clamped at >= 0; Gauss-Newton for
 // bending (U = (B/2)|e1 + e2|^2), shear, and the loops (Phi'' grad K grad K^T),
-// dropping the curvature of K and phi; the repulsion's R'' n n^T on each
-// particle's own block. With the mass term the matrix is positive definite.
+// dropping the curvature of K and phi; the repulsion's R'' n n^T and the
+// contact penalty's k n n^T on each particle's own block. With the mass term the matrix is positive definite.
 //
 // Three passes over the grid rows, each writing only its own particles' data
 // (segments; hinges and quadrants at their centre; per-particle gather), so
@@ -62,9 +65,12 @@ public:
   /// positions: their segment directions and sheet normals are used, as are
   /// the state's hysteresis branches. The obstacles (kept by reference for the
   /// step) must be where they are at the step's end; moves are checked against
-  /// them from the start positions.
+  /// them from the start positions carried with the surface (carriedStart()).
+  /// contactForce: the obstacles' normal force
+  /// on each particle at the end of the last step (obstacleSupport(), N; empty
+  /// when there is none), the friction's lagged normal force.
   void begin(const ClothState& state, const ForceField& forces, const ModelParameters& model, double h,
-    const ObstacleSet& obstacles);
+    const ObstacleSet& obstacles, const std::vector<double>& contactForce);
 
   /// E (J) at the positions of `state` (the other fields as at begin), and its
   /// gradient (N, a padded vector, zero at fixed particles) when one is given.
@@ -93,6 +99,12 @@ public:
   const PaddedGrid& grid() const { return Grid; }
   /// Per grid point (i * nx + j): 1 where the particle is not an unknown.
   const std::vector<std::uint8_t>& fixed() const { return Fixed; }
+  /// Each particle's start position moved by h times the velocity of the
+  /// nearest moving obstacle surface it could meet in the step (m): where it
+  /// stands relative to that surface at the step's end as it stood at its
+  /// start, so a particle resting on a surface that moves further than the
+  /// thickness in one step is on its side still. The start itself elsewhere.
+  const std::vector<Vec3>& carriedStart() const { return CarriedStart; }
   double timeStep() const { return H; }
 
   /// One segment at the trial positions: from its particle to the east (0) or
@@ -129,8 +141,8 @@ private:
   /// Energies into RowEnergy; pass 0 writes, pass 1 adds.
   void segmentPass(const ClothState& state);
   void centrePass(const ClothState& state);
-  /// The obstacles' repulsion on every free particle (ObstacleBarrier.h); its
-  /// energy, +infinity when a move crosses a surface.
+  /// The obstacles' contact penalty on every free particle (ObstacleBarrier.h);
+  /// its energy, +infinity when a move crosses a surface.
   double obstaclePass(const ClothState& state);
   void gatherGradient(const ClothState& state, Eigen::VectorXd& gradient) const;
 
@@ -148,10 +160,16 @@ private:
   std::vector<std::array<Term, TermsPerCentre>> Terms;
   std::vector<double> RowEnergy;
   const ObstacleSet* Obstacles = nullptr;
-  std::vector<double> Clearance;        // free distance around each start position, m
+  std::vector<Vec3> CarriedStart;       // m, see carriedStart()
+  std::vector<double> Clearance;        // free distance around each carried start, m
   std::vector<Vec3> ObstacleGradient;   // N
   std::vector<std::array<double, 6>> ObstacleStiffness; // N/m
   std::vector<double> Support;          // N
+  // Friction (ObstacleBarrier.h): per particle in contact at the step's start,
+  // the lagged normal force (N; 0: none), the surface's normal and velocity.
+  std::vector<double> FrictionForce;
+  std::vector<Vec3> FrictionNormal, FrictionVelocity;
+
   SelfContacts Self;
   std::vector<double> SelfFx, SelfFy, SelfFz;
 };

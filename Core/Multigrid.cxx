@@ -17,6 +17,37 @@ namespace
 /// two bands of the same colour, one band apart, never couple.
 constexpr int BandRows = 4;
 
+/// Which neighbours of each row's points the band-coloured forward sweep visits
+/// before them: a point of another colour when that colour goes first (bands
+/// of one colour never couple), one of the same band when it comes before in
+/// row-major order.
+template <class Slots>
+Slots sweepSlots(const BlockStencilMatrix& a)
+{
+  const PaddedGrid& g = a.grid();
+  Slots slots;
+  auto colour = [](int row) { return (row / BandRows) % 2; };
+  for (int i = 0; i < g.ny; ++i)
+  {
+    std::vector<int> earlier, later;
+    for (int k = 0; k < a.stencilSize(); ++k)
+    {
+      const StencilOffset& o = a.offset(k);
+      if (o.di == 0 && o.dj == 0)
+      {
+        continue;
+      }
+      const int qi = i + o.di;
+      const bool sameBand = qi / BandRows == i / BandRows;
+      const bool before = sameBand ? (o.di < 0 || (o.di == 0 && o.dj < 0)) : colour(qi) < colour(i);
+      (before ? earlier : later).push_back(k);
+    }
+    slots.earlier.push_back(a.plan(earlier));
+    slots.later.push_back(a.plan(later));
+  }
+  return slots;
+}
+
 /// Points along a direction of n after coarsening (n itself when n <= 3).
 int coarsened(int n)
 {
@@ -25,17 +56,19 @@ int coarsened(int n)
 
 } // namespace
 
-void invertDiagonalBlocks(const BlockStencilMatrix& a, std::vector<Block3>& inverse)
+void invertDiagonalBlocks(const BlockStencilMatrix& a, std::vector<StoredBlock>& inverse)
 {
   const PaddedGrid& g = a.grid();
-  inverse.assign(static_cast<std::size_t>(g.nodes()), Block3::Identity());
+  // One block more than the nodes: the SIMD loads read a column and the float
+  // after it (BlockStencilMatrix.h).
+  inverse.assign(static_cast<std::size_t>(g.nodes() + 1), toStored(Block3::Identity()));
   const int centre = a.centre();
   parallelFor(0, g.ny, [&](long long i) {
     for (int j = 0; j < g.nx; ++j)
     {
       const long long p = g.index(static_cast<int>(i), j);
       // An SPD 3 x 3 block: the cofactor inverse is exact enough and cheap.
-      inverse[static_cast<std::size_t>(p)] = a.block(p, centre).inverse();
+      inverse[static_cast<std::size_t>(p)] = toStored(a.block(p, centre).inverse());
     }
   }, gridGrain(g, g.ny));
 }
@@ -57,7 +90,9 @@ void Multigrid::buildStructure(const PaddedGrid& fine, const std::vector<std::ui
       FineFixed[static_cast<std::size_t>(fine.index(i, j))] = fixed[static_cast<std::size_t>(i) * fine.nx + j];
     }
   }
-  FineResidual = paddedZero(fine);
+  FineB.assign(static_cast<std::size_t>(fine.nodes()), Float4{});
+  FineX = FineB;
+  FineR = FineB;
 
   auto transfer = [](int fineCount, int coarseCount) {
     Transfer t;
@@ -104,6 +139,7 @@ void Multigrid::buildStructure(const PaddedGrid& fine, const std::vector<std::ui
     level.rows = transfer(g.ny, coarse.ny);
     level.columns = transfer(g.nx, coarse.nx);
     level.a.shape(coarse, squareStencil());
+    level.slots = sweepSlots<SweepSlots>(level.a);
     // A coarse node is fixed when every fine node it interpolates to is.
     level.fixed.assign(static_cast<std::size_t>(coarse.nodes()), 0);
     for (int i = 0; i < coarse.ny; ++i)
@@ -121,9 +157,9 @@ void Multigrid::buildStructure(const PaddedGrid& fine, const std::vector<std::ui
         level.fixed[static_cast<std::size_t>(coarse.index(i, j))] = allFixed ? 1 : 0;
       }
     }
-    level.b = paddedZero(coarse);
-    level.x = paddedZero(coarse);
-    level.r = paddedZero(coarse);
+    level.b.assign(static_cast<std::size_t>(coarse.nodes()), Float4{});
+    level.x = level.b;
+    level.r = level.b;
     Levels.push_back(std::move(level));
     finerFixed = &Levels.back().fixed;
     g = coarse;
@@ -177,10 +213,10 @@ void Multigrid::galerkin(const BlockStencilMatrix& fine, const std::vector<std::
                 }
                 for (const auto& pc : coarse.columns.parents[static_cast<std::size_t>(qj)])
                 {
-                  if (pc.weight > 0.0)
+                  const int k = coarse.a.slot(pr.index - ic, pc.index - jc);
+                  if (pc.weight > 0.0 && coarse.a.isUpperOrCentre(k)) // the others mirror these
                   {
-                    row[static_cast<std::size_t>(coarse.a.slot(pr.index - ic, pc.index - jc))] +=
-                      (wp * pr.weight * pc.weight) * a;
+                    row[static_cast<std::size_t>(k)] += (wp * pr.weight * pc.weight) * a;
                   }
                 }
               }
@@ -190,7 +226,10 @@ void Multigrid::galerkin(const BlockStencilMatrix& fine, const std::vector<std::
       }
       for (int k = 0; k < coarseSize; ++k)
       {
-        coarse.a.setBlock(node, k, row[static_cast<std::size_t>(k)]);
+        if (coarse.a.isUpperOrCentre(k))
+        {
+          coarse.a.setBlock(node, k, row[static_cast<std::size_t>(k)]);
+        }
       }
     }
   }, gridGrain(cg, cg.ny));
@@ -230,11 +269,16 @@ void Multigrid::factorCoarsest()
 
 void Multigrid::setup(const BlockStencilMatrix& fine, const std::vector<std::uint8_t>& fixed)
 {
-  if (fine.grid() != FineGrid || fixed != FixedKey || Levels.empty() != (fine.grid().nx * fine.grid().ny <= MaxCoarsestNodes))
+  if (fine.grid() != FineGrid || fixed != FixedKey)
   {
     buildStructure(fine.grid(), fixed);
+    FineSlots = sweepSlots<SweepSlots>(fine);
   }
   Fine = &fine;
+  if (FineSlots.earlier.size() != static_cast<std::size_t>(fine.grid().ny))
+  {
+    FineSlots = sweepSlots<SweepSlots>(fine);
+  }
   invertDiagonalBlocks(fine, FineInverseDiagonal);
   const BlockStencilMatrix* finer = &fine;
   const std::vector<std::uint8_t>* finerFixed = &FineFixed;
@@ -247,35 +291,50 @@ void Multigrid::setup(const BlockStencilMatrix& fine, const std::vector<std::uin
   factorCoarsest();
 }
 
-void Multigrid::smooth(const BlockStencilMatrix& a, const std::vector<Block3>& inverseDiagonal,
-  const std::vector<std::uint8_t>& fixed, const Eigen::VectorXd& b, Eigen::VectorXd& x, bool forward) const
+Multigrid::Operator Multigrid::at(int level) const
 {
+  if (level == 0)
+  {
+    return { Fine, &FineInverseDiagonal, &FineFixed, &FineSlots };
+  }
+  const Level& l = Levels[static_cast<std::size_t>(level - 1)];
+  return { &l.a, &l.inverseDiagonal, &l.fixed, &l.slots };
+}
+
+void Multigrid::smooth(const Operator& op, const Float4Vector& b, Float4Vector& x, bool forward, bool fromZero) const
+{
+  const BlockStencilMatrix& a = *op.a;
   const PaddedGrid& g = a.grid();
-  const int size = a.stencilSize();
-  const int centre = a.centre();
   const int bands = (g.ny + BandRows - 1) / BandRows;
   auto relax = [&](int i, int j) {
     const long long p = g.index(i, j);
-    if (fixed[static_cast<std::size_t>(p)])
+    if ((*op.fixed)[static_cast<std::size_t>(p)])
     {
       return;
     }
-    Eigen::Vector3d r = b.segment<3>(3 * p);
-    const StoredBlock* blocks = a.row(p);
-    for (int k = 0; k < size; ++k)
+    const ProductPlan& plan = fromZero ? op.slots->earlier[static_cast<std::size_t>(i)] : a.offDiagonal();
+    const StoredBlock& inverse = (*op.inverseDiagonal)[static_cast<std::size_t>(p)];
+#if defined(__SSE2__)
+    const __m128 r = _mm_sub_ps(_mm_load_ps(b[static_cast<std::size_t>(p)].v), rowProduct(a.row(p), x.data(), p, plan));
+    _mm_store_ps(x[static_cast<std::size_t>(p)].v, blockTimes(inverse, r));
+#else
+    const Float4 sum = rowProductPortable(a.row(p), x.data(), p, plan);
+    Float4 r{};
+    for (int c = 0; c < 3; ++c)
     {
-      if (k != centre)
-      {
-        r.noalias() -= blocks[k].cast<double>() * x.segment<3>(3 * (p + a.shift(k)));
-      }
+      r.v[c] = b[static_cast<std::size_t>(p)].v[c] - sum.v[c];
     }
-    x.segment<3>(3 * p) = inverseDiagonal[static_cast<std::size_t>(p)] * r;
+    Float4& out = x[static_cast<std::size_t>(p)];
+    for (int c = 0; c < 3; ++c)
+    {
+      out.v[c] = inverse.m[c] * r.v[0] + inverse.m[3 + c] * r.v[1] + inverse.m[6 + c] * r.v[2];
+    }
+#endif
   };
   for (int pass = 0; pass < 2; ++pass)
   {
     const int colour = forward ? pass : 1 - pass;
     const long long count = (bands - colour + 1) / 2; // bands colour, colour + 2, ...
-    const long long grain = gridGrain(g, count);
     parallelFor(0, count, [&](long long k) {
       const int first = (2 * static_cast<int>(k) + colour) * BandRows;
       const int last = std::min(first + BandRows, g.ny) - 1;
@@ -299,98 +358,162 @@ void Multigrid::smooth(const BlockStencilMatrix& a, const std::vector<Block3>& i
           }
         }
       }
-    }, grain);
+    }, gridGrain(g, count));
   }
 }
 
-void Multigrid::vcycle(int level, const Eigen::VectorXd& b, Eigen::VectorXd& x)
+void Multigrid::residualAfterFirstSweep(const Operator& op, const Float4Vector& x, Float4Vector& r) const
 {
-  if (level == levels() - 1)
-  {
-    Eigen::VectorXd rhs(3 * static_cast<Eigen::Index>(CoarsestNodes.size()));
-    for (std::size_t k = 0; k < CoarsestNodes.size(); ++k)
+  const BlockStencilMatrix& a = *op.a;
+  const PaddedGrid& g = a.grid();
+  parallelFor(0, g.ny, [&](long long row) {
+    const int i = static_cast<int>(row);
+    for (int j = 0; j < g.nx; ++j)
     {
-      rhs.segment<3>(3 * static_cast<Eigen::Index>(k)) = b.segment<3>(3 * CoarsestNodes[k]);
+      const long long p = g.index(i, j);
+      Float4& out = r[static_cast<std::size_t>(p)];
+      if ((*op.fixed)[static_cast<std::size_t>(p)])
+      {
+        out = Float4{};
+        continue;
+      }
+      rowProductInto(a.row(p), x.data(), p, op.slots->later[static_cast<std::size_t>(i)], out);
+      for (float& c : out.v)
+      {
+        c = -c;
+      }
     }
-    const Eigen::VectorXd y = Coarsest.solve(rhs);
-    for (std::size_t k = 0; k < CoarsestNodes.size(); ++k)
-    {
-      x.segment<3>(3 * CoarsestNodes[k]) = y.segment<3>(3 * static_cast<Eigen::Index>(k));
-    }
-    return;
-  }
-  const BlockStencilMatrix& a = level == 0 ? *Fine : Levels[static_cast<std::size_t>(level - 1)].a;
-  const std::vector<Block3>& inverseDiagonal =
-    level == 0 ? FineInverseDiagonal : Levels[static_cast<std::size_t>(level - 1)].inverseDiagonal;
-  const std::vector<std::uint8_t>& fixed = level == 0 ? FineFixed : Levels[static_cast<std::size_t>(level - 1)].fixed;
-  Eigen::VectorXd& r = level == 0 ? FineResidual : Levels[static_cast<std::size_t>(level - 1)].r;
-  Level& coarse = Levels[static_cast<std::size_t>(level)];
-  const PaddedGrid& fg = a.grid();
+  }, gridGrain(g, g.ny));
+}
+
+void Multigrid::restrictResidual(const Operator& fine, const Float4Vector& r, Level& coarse) const
+{
+  const PaddedGrid& fg = fine.a->grid();
   const PaddedGrid& cg = coarse.a.grid();
-
-  x.setZero();
-  for (int s = 0; s < sweeps; ++s)
-  {
-    smooth(a, inverseDiagonal, fixed, b, x, true);
-  }
-  a.multiply(x, r);
-  r = b - r;
-
-  // Restriction b_c = P^T r, row by coarse row.
+  // b_c = P^T r, row by coarse row.
   parallelFor(0, cg.ny, [&](long long ci) {
     const int ic = static_cast<int>(ci);
     for (int jc = 0; jc < cg.nx; ++jc)
     {
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      Float4 sum{};
       for (const auto& rr : coarse.rows.children[static_cast<std::size_t>(ic)])
       {
         for (const auto& c : coarse.columns.children[static_cast<std::size_t>(jc)])
         {
           const long long p = fg.index(rr.index, c.index);
-          if (!fixed[static_cast<std::size_t>(p)])
+          if (!(*fine.fixed)[static_cast<std::size_t>(p)])
           {
-            sum += (rr.weight * c.weight) * r.segment<3>(3 * p);
+            const float w = static_cast<float>(rr.weight * c.weight);
+            for (int k = 0; k < 3; ++k)
+            {
+              sum.v[k] += w * r[static_cast<std::size_t>(p)].v[k];
+            }
           }
         }
       }
-      coarse.b.segment<3>(3 * cg.index(ic, jc)) = sum;
+      coarse.b[static_cast<std::size_t>(cg.index(ic, jc))] = sum;
     }
   }, gridGrain(cg, cg.ny));
-  vcycle(level + 1, coarse.b, coarse.x);
+}
 
-  // Prolongation x += P x_c, row by fine row.
+void Multigrid::prolongCorrection(const Operator& fine, const Level& coarse, Float4Vector& x) const
+{
+  const PaddedGrid& fg = fine.a->grid();
+  const PaddedGrid& cg = coarse.a.grid();
+  // x += P x_c, row by fine row.
   parallelFor(0, fg.ny, [&](long long fi) {
     const int i = static_cast<int>(fi);
     for (int j = 0; j < fg.nx; ++j)
     {
       const long long p = fg.index(i, j);
-      if (fixed[static_cast<std::size_t>(p)])
+      if ((*fine.fixed)[static_cast<std::size_t>(p)])
       {
         continue;
       }
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
       for (const auto& pr : coarse.rows.parents[static_cast<std::size_t>(i)])
       {
         for (const auto& pc : coarse.columns.parents[static_cast<std::size_t>(j)])
         {
           if (pr.weight > 0.0 && pc.weight > 0.0)
           {
-            sum += (pr.weight * pc.weight) * coarse.x.segment<3>(3 * cg.index(pr.index, pc.index));
+            const float w = static_cast<float>(pr.weight * pc.weight);
+            const Float4& c = coarse.x[static_cast<std::size_t>(cg.index(pr.index, pc.index))];
+            for (int k = 0; k < 3; ++k)
+            {
+              x[static_cast<std::size_t>(p)].v[k] += w * c.v[k];
+            }
           }
         }
       }
-      x.segment<3>(3 * p) += sum;
     }
   }, gridGrain(fg, fg.ny));
+}
+
+void Multigrid::solveCoarsest(const Float4Vector& b, Float4Vector& x) const
+{
+  Eigen::VectorXd rhs(3 * static_cast<Eigen::Index>(CoarsestNodes.size()));
+  for (std::size_t k = 0; k < CoarsestNodes.size(); ++k)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      rhs[3 * static_cast<Eigen::Index>(k) + c] = b[static_cast<std::size_t>(CoarsestNodes[k])].v[c];
+    }
+  }
+  const Eigen::VectorXd y = Coarsest.solve(rhs);
+  for (std::size_t k = 0; k < CoarsestNodes.size(); ++k)
+  {
+    Float4& out = x[static_cast<std::size_t>(CoarsestNodes[k])];
+    for (int c = 0; c < 3; ++c)
+    {
+      out.v[c] = static_cast<float>(y[3 * static_cast<Eigen::Index>(k) + c]);
+    }
+  }
+}
+
+void Multigrid::vcycle(int level, const Float4Vector& b, Float4Vector& x)
+{
+  if (level == levels() - 1)
+  {
+    solveCoarsest(b, x);
+    return;
+  }
+  const Operator op = at(level);
+  Float4Vector& r = level == 0 ? FineR : Levels[static_cast<std::size_t>(level - 1)].r;
+  Level& coarse = Levels[static_cast<std::size_t>(level)];
+  std::fill(x.begin(), x.end(), Float4{});
   for (int s = 0; s < sweeps; ++s)
   {
-    smooth(a, inverseDiagonal, fixed, b, x, false);
+    smooth(op, b, x, true, s == 0);
+  }
+  if (sweeps == 1)
+  {
+    residualAfterFirstSweep(op, x, r);
+  }
+  else
+  {
+    op.a->multiply(x, r);
+    for (std::size_t p = 0; p < r.size(); ++p)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        r[p].v[c] = b[p].v[c] - r[p].v[c];
+      }
+    }
+  }
+  restrictResidual(op, r, coarse);
+  vcycle(level + 1, coarse.b, coarse.x);
+  prolongCorrection(op, coarse, x);
+  for (int s = 0; s < sweeps; ++s)
+  {
+    smooth(op, b, x, false, false);
   }
 }
 
 void Multigrid::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z)
 {
-  vcycle(0, r, z);
+  toFloat4(r, FineB);
+  vcycle(0, FineB, FineX);
+  fromFloat4(FineX, z);
 }
 
 } // namespace cloth

@@ -42,7 +42,6 @@ public:
   /// zero) and the fixed flags of its grid points (i * nx + j, 1: fixed).
   void setup(const BlockStencilMatrix& fine, const std::vector<std::uint8_t>& fixed);
 
-
   /// z = M^-1 r by one V-cycle (padded vectors of the fine grid).
   void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z);
 
@@ -50,7 +49,7 @@ public:
   /// The grid of level l (0 = fine).
   PaddedGrid grid(int level) const;
 
-  /// Gauss-Seidel sweeps before and after each coarse correction.
+  /// Gauss-Seidel sweeps before and after each coarse correction, >= 1.
   int sweeps = 1;
 
 private:
@@ -68,30 +67,59 @@ private:
     std::vector<std::vector<Link>> children;  // per coarse index
   };
 
+  /// For each grid row, the stencil slots (centre excluded) of the neighbours
+  /// a forward sweep visits before and after the row's points. A forward sweep
+  /// from x = 0 needs only the first; its residual b - A x is then minus the
+  /// products with the second, the rest cancelling by construction.
+  struct SweepSlots
+  {
+    std::vector<ProductPlan> earlier, later;
+  };
+
   /// A coarse level: its operator, the transfer from it to the next finer
   /// level, and its work vectors.
   struct Level
   {
     BlockStencilMatrix a;
+    SweepSlots slots;
     Transfer rows, columns; // along i (ny) and j (nx)
     std::vector<std::uint8_t> fixed; // per padded node of this level
-    std::vector<Block3> inverseDiagonal;
-    Eigen::VectorXd b, x, r;
+    std::vector<StoredBlock> inverseDiagonal;
+    Float4Vector b, x, r;
   };
 
   void buildStructure(const PaddedGrid& fine, const std::vector<std::uint8_t>& fixed);
   void galerkin(const BlockStencilMatrix& fine, const std::vector<std::uint8_t>& fineFixed, Level& coarse);
   void factorCoarsest();
-  void smooth(const BlockStencilMatrix& a, const std::vector<Block3>& inverseDiagonal,
-    const std::vector<std::uint8_t>& fixed, const Eigen::VectorXd& b, Eigen::VectorXd& x, bool forward) const;
-  void vcycle(int level, const Eigen::VectorXd& b, Eigen::VectorXd& x);
+  /// One level's matrix, the inverses of its diagonal blocks, its fixed nodes
+  /// and sweep plans.
+  struct Operator
+  {
+    const BlockStencilMatrix* a;
+    const std::vector<StoredBlock>* inverseDiagonal;
+    const std::vector<std::uint8_t>* fixed;
+    const SweepSlots* slots;
+  };
+  Operator at(int level) const;
+
+  /// One Gauss-Seidel sweep; with fromZero (a forward sweep on x = 0) only the
+  /// neighbours visited before are read.
+  void smooth(const Operator& op, const Float4Vector& b, Float4Vector& x, bool forward, bool fromZero) const;
+  /// r = b - A x right after a forward sweep from x = 0: minus A's products
+  /// with the neighbours visited after each point.
+  void residualAfterFirstSweep(const Operator& op, const Float4Vector& x, Float4Vector& r) const;
+  void restrictResidual(const Operator& fine, const Float4Vector& r, Level& coarse) const;
+  void prolongCorrection(const Operator& fine, const Level& coarse, Float4Vector& x) const;
+  void solveCoarsest(const Float4Vector& b, Float4Vector& x) const;
+  void vcycle(int level, const Float4Vector& b, Float4Vector& x);
 
   const BlockStencilMatrix* Fine = nullptr;
   PaddedGrid FineGrid;
   std::vector<std::uint8_t> FineFixed; // per padded fine node
   std::vector<std::uint8_t> FixedKey;  // the fixed flags the structure was built for
-  std::vector<Block3> FineInverseDiagonal;
-  Eigen::VectorXd FineResidual;
+  std::vector<StoredBlock> FineInverseDiagonal;
+  SweepSlots FineSlots;
+  Float4Vector FineB, FineX, FineR;
   std::vector<Level> Levels; // Levels[l - 1] is level l
   // Pivoted LDL^T: robust where rounding leaves the coarsest matrix only
   // semi-definite.
@@ -101,6 +129,6 @@ private:
 
 /// Inverses of the diagonal blocks of a (each symmetric positive definite, or
 /// the identity for a fixed node), per padded node.
-void invertDiagonalBlocks(const BlockStencilMatrix& a, std::vector<Block3>& inverse);
+void invertDiagonalBlocks(const BlockStencilMatrix& a, std::vector<StoredBlock>& inverse);
 
 } // namespace cloth

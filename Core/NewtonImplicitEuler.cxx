@@ -47,36 +47,38 @@ void moveAlong(ClothState& s, const NewtonWorkspace& ws, const Eigen::VectorXd& 
   });
 }
 
+/// The largest of perParticle(i, j, node) over the grid's points, in parallel.
+template <class PerParticle>
+double largestOver(const PaddedGrid& g, PerParticle perParticle)
+{
+  return parallelReduce(0, g.ny, 1, 0.0,
+    [&](long long first, long long last) {
+      double largest = 0.0;
+      for (int i = static_cast<int>(first); i < static_cast<int>(last); ++i)
+      {
+        for (int j = 0; j < g.nx; ++j)
+        {
+          largest = std::max(largest, perParticle(i, j, g.index(i, j)));
+        }
+      }
+      return largest;
+    },
+    [](double a, double b) { return std::max(a, b); });
+}
+
 /// The largest |d_p| over the particles, m.
 double largestMove(const NewtonWorkspace& ws, const Eigen::VectorXd& d)
 {
-  const PaddedGrid& g = ws.potential.grid();
-  double largest = 0.0;
-  for (int i = 0; i < g.ny; ++i)
-  {
-    for (int j = 0; j < g.nx; ++j)
-    {
-      largest = std::max(largest, d.segment<3>(3 * g.index(i, j)).norm());
-    }
-  }
-  return largest;
+  return largestOver(ws.potential.grid(), [&](int, int, long long node) { return d.segment<3>(3 * node).norm(); });
 }
 
 /// The largest h^2 |grad_p E| / m_p, m: a bound on how far the remaining
 /// imbalance could still move a particle (H >= M / h^2).
 double largestImbalanceMove(const ClothState& s, const NewtonWorkspace& ws, double h)
 {
-  const PaddedGrid& g = ws.potential.grid();
-  double largest = 0.0;
-  for (int i = 0; i < g.ny; ++i)
-  {
-    for (int j = 0; j < g.nx; ++j)
-    {
-      const std::size_t p = s.grid.index(i, j);
-      largest = std::max(largest, h * h * ws.gradient.segment<3>(3 * g.index(i, j)).norm() / s.mass[p]);
-    }
-  }
-  return largest;
+  return largestOver(ws.potential.grid(), [&](int i, int j, long long node) {
+    return h * h * ws.gradient.segment<3>(3 * node).norm() / s.mass[s.grid.index(i, j)];
+  });
 }
 
 /// The first iterate: the start positions moved by h times the start velocity
@@ -87,17 +89,17 @@ void firstGuess(ClothState& s, NewtonWorkspace& ws, const ModelParameters& model
   const std::size_t n = s.size();
   const bool extrapolate = ws.lastVelocityChange.size() == n && ws.lastStep > 0.0;
   const double scale = extrapolate ? h / ws.lastStep : 0.0;
-  for (std::size_t p = 0; p < n; ++p)
-  {
+  parallelFor(0, static_cast<long long>(n), [&](long long q) {
+    const std::size_t p = static_cast<std::size_t>(q);
     if (s.pinned[p])
     {
-      continue;
+      return;
     }
     const Vec3 change = extrapolate ? scale * ws.lastVelocityChange[p] : h * model.gravity;
     s.x[p] += h * (s.vx[p] + change.x);
     s.y[p] += h * (s.vy[p] + change.y);
     s.z[p] += h * (s.vz[p] + change.z);
-  }
+  }, ParticleGrain);
 }
 
 struct LineSearch
@@ -120,8 +122,9 @@ LineSearch searchAlong(ClothState& s, NewtonWorkspace& ws, double energy, double
     return ws.potential.evaluate(s, &ws.gradient);
   };
   // Round-off allowance: near the minimum E changes less than its last digits.
+  // A trial off the potential's domain (infinite E) is never sufficient.
   auto sufficient = [&](double alpha, double e) {
-    return e <= energy + ArmijoSlope * alpha * slope + 1e-14 * (std::abs(energy) + std::abs(e));
+    return std::isfinite(e) && e <= energy + ArmijoSlope * alpha * slope + 1e-14 * (std::abs(energy) + std::abs(e));
   };
   LineSearch search;
   search.energy = at(1.0);
@@ -169,16 +172,22 @@ NewtonReport newtonImplicitEulerStep(ClothState& s, const ForceField& forces, co
     report.failure = why;
     return report;
   };
-  ws.potential.begin(s, forces, model, h, obstacles);
+  ws.potential.begin(s, forces, model, h, obstacles, ws.contactForce);
   const double tolerance = control.newtonTolerance * s.grid.spacing; // m
 
   firstGuess(s, ws, model, h);
   double energy = ws.potential.evaluate(s, &ws.gradient);
   if (!std::isfinite(energy))
   {
-    s.x = x0; // the extrapolation went too far: start from the start positions
-    s.y = y0;
-    s.z = z0;
+    // The extrapolation went too far: start from the start positions, moved
+    // with any obstacle surface they rest on (which is on their side there).
+    const std::vector<Vec3>& carried = ws.potential.carriedStart();
+    for (std::size_t p = 0; p < n; ++p)
+    {
+      s.x[p] = carried[p].x;
+      s.y[p] = carried[p].y;
+      s.z[p] = carried[p].z;
+    }
     energy = ws.potential.evaluate(s, &ws.gradient);
     if (!std::isfinite(energy))
     {
@@ -213,8 +222,11 @@ NewtonReport newtonImplicitEulerStep(ClothState& s, const ForceField& forces, co
     }
     energy = search.energy;
     const double alpha = search.alpha;
-    report.correction = alpha * largestMove(ws, ws.direction);
-    converged = report.correction <= tolerance || largestImbalanceMove(s, ws, h) <= tolerance;
+    // The Newton step's own size, not the part the line search took: a step cut
+    // short is no sign of being near the solution.
+    const double newtonStep = largestMove(ws, ws.direction);
+    report.correction = alpha * newtonStep;
+    converged = (newtonStep <= tolerance && alpha >= 1.0) || largestImbalanceMove(s, ws, h) <= tolerance;
   }
   if (!converged)
   {
@@ -223,16 +235,17 @@ NewtonReport newtonImplicitEulerStep(ClothState& s, const ForceField& forces, co
 
   // v1 = (x1 - x0) / h; the change of v is the next step's first guess.
   ws.lastVelocityChange.resize(n);
-  for (std::size_t p = 0; p < n; ++p)
-  {
+  parallelFor(0, static_cast<long long>(n), [&](long long q) {
+    const std::size_t p = static_cast<std::size_t>(q);
     const bool free = !s.pinned[p];
     const Vec3 v1 = free ? (1.0 / h) * Vec3{ s.x[p] - x0[p], s.y[p] - y0[p], s.z[p] - z0[p] } : Vec3{};
     ws.lastVelocityChange[p] = v1 - Vec3{ s.vx[p], s.vy[p], s.vz[p] };
     s.vx[p] = v1.x;
     s.vy[p] = v1.y;
     s.vz[p] = v1.z;
-  }
+  }, ParticleGrain);
   ws.lastStep = h;
+  ws.contactForce = ws.potential.obstacleSupport();
   report.converged = true;
   report.energy = energy;
   return report;

@@ -45,6 +45,9 @@ struct NewtonWorkspace
   // step's length (s): the next step's first guess extrapolates it.
   std::vector<Vec3> lastVelocityChange;
   double lastStep = 0.0;
+  // The obstacles' normal force on each particle at the end of the last
+  // accepted step (N): the next step's friction (IncrementalPotential.h).
+  std::vector<double> contactForce;
 };
 
 struct NewtonReport

@@ -1,8 +1,6 @@
-// The obstacles' repulsion and the path check of the implicit step
+// The obstacles' contact penalty and the path check of the implicit step
 // (ObstacleBarrier.h).
 #include "ObstacleBarrier.h"
-
-#include "SelfCollision.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +9,7 @@
 namespace cloth
 {
 
-BarrierResponse obstacleBarrier(const ObstacleSet& obstacles, const Vec3& position, double thickness, double c0)
+BarrierResponse obstacleBarrier(const ObstacleSet& obstacles, const Vec3& position, double thickness, double k)
 {
   BarrierResponse out;
   Vec3 support;
@@ -31,11 +29,10 @@ BarrierResponse obstacleBarrier(const ObstacleSet& obstacles, const Vec3& positi
       out.energy = std::numeric_limits<double>::infinity();
       return out;
     }
-    // repulsionForce is -dR/dd (> 0, outward).
-    const double push = repulsionForce(sp.distance, thickness, c0);
-    const double k = repulsionStiffness(sp.distance, thickness, c0);
     const Vec3& n = sp.normal;
-    out.energy += repulsionEnergy(sp.distance, thickness, c0);
+    const double depth = thickness - sp.distance;
+    const double push = k * depth; // -dP/dd, outward
+    out.energy += 0.5 * k * depth * depth;
     out.gradient -= push * n;
     support += push * n;
     out.stiffness[0] += k * n.x * n.x;
@@ -46,6 +43,35 @@ BarrierResponse obstacleBarrier(const ObstacleSet& obstacles, const Vec3& positi
     out.stiffness[5] += k * n.y * n.z;
   }
   out.support = norm(support);
+  return out;
+}
+
+FrictionResponse contactFriction(
+  const Vec3& slip, const Vec3& normal, double lambda, double staticMu, double kineticMu, double epsilon)
+{
+  FrictionResponse out;
+  const Vec3 u = slip - dot(slip, normal) * normal;
+  const double y = norm(u);
+  double force = 0.0; // |dD/du|, N
+  if (y < epsilon)
+  {
+    const double t = y / epsilon;
+    out.energy = lambda * staticMu * epsilon * (t * t - t * t * t / 3.0);
+    force = lambda * staticMu * (2.0 * t - t * t);
+  }
+  else
+  {
+    out.energy = lambda * (staticMu * epsilon * 2.0 / 3.0 + kineticMu * (y - epsilon));
+    force = lambda * kineticMu;
+  }
+  // force / y, bounded by its sticking limit 2 lambda mu_s / eps at y = 0.
+  const double perSlip = y > 0.0 ? force / y : 2.0 * lambda * staticMu / epsilon;
+  out.gradient = perSlip * u;
+  // perSlip (I - n n^T): positive semi-definite, the tangential part's stiffest
+  // (along u when sliding it overestimates, which only shortens Newton's step).
+  const Vec3& n = normal;
+  out.stiffness = { perSlip * (1.0 - n.x * n.x), perSlip * (1.0 - n.y * n.y), perSlip * (1.0 - n.z * n.z),
+    -perSlip * n.x * n.y, -perSlip * n.x * n.z, -perSlip * n.y * n.z };
   return out;
 }
 
@@ -61,6 +87,22 @@ double obstacleClearance(const ObstacleSet& obstacles, const Vec3& position, dou
     }
   }
   return clearance;
+}
+
+Vec3 carriedWithSurface(const ObstacleSet& obstacles, const Vec3& position, double h, double reach)
+{
+  double nearest = reach;
+  Vec3 velocity;
+  for (const auto& obstacle : obstacles)
+  {
+    SurfacePoint sp;
+    if (obstacle->bounds().distanceTo(position) < nearest && obstacle->nearest(position, nearest, sp))
+    {
+      nearest = std::abs(sp.distance);
+      velocity = sp.velocity;
+    }
+  }
+  return position + h * velocity;
 }
 
 bool obstaclePathClear(const ObstacleSet& obstacles, const Vec3& from, const Vec3& to, double margin)

@@ -15,10 +15,8 @@ namespace
 {
 /// Puts particle p at the thickness from the surface point sp and applies the
 /// normal and friction impulses; h = 0 only removes the approaching velocity.
-/// supportImpulse (m/s) is the normal impulse per mass the surface already
-/// gave within the step, which the friction may use as well.
-void respond(ClothState& s, std::size_t p, const SurfacePoint& sp, const ContactParameters& c, double h,
-  double supportImpulse)
+/// inStep: the step applied the contact itself (resolveObstacleContacts).
+void respond(ClothState& s, std::size_t p, const SurfacePoint& sp, const ContactParameters& c, double h, bool inStep)
 {
   const Vec3 n = sp.normal;
   const Vec3 velocity{ s.vx[p], s.vy[p], s.vz[p] };
@@ -27,14 +25,14 @@ void respond(ClothState& s, std::size_t p, const SurfacePoint& sp, const Contact
   const Vec3 vt = relative - vn * n;
   const double newVn = vn < 0.0 ? -c.restitution * vn : vn;
   const double impulse = newVn - vn; // per unit mass, m/s, >= 0
-  const double budget = impulse + supportImpulse;
   const double slip = norm(vt);
-  Vec3 newVt{};
-  if (slip > c.staticFriction * budget)
+  Vec3 newVt = inStep ? vt : Vec3{};
+  if (!inStep && slip > c.staticFriction * impulse)
   {
-    newVt = (1.0 - c.kineticFriction * budget / slip) * vt;
+    newVt = (1.0 - c.kineticFriction * impulse / slip) * vt;
   }
-  const Vec3 move = (c.thickness - sp.distance) * n + h * (newVt - vt);
+  const double lift = (inStep && sp.distance >= 0.5 * c.thickness) ? 0.0 : c.thickness - sp.distance;
+  const Vec3 move = lift * n + h * (newVt - vt);
   s.x[p] += move.x;
   s.y[p] += move.y;
   s.z[p] += move.z;
@@ -47,7 +45,7 @@ void respond(ClothState& s, std::size_t p, const SurfacePoint& sp, const Contact
 /// Resolves particle p against each obstacle in turn, reach (m) from the
 /// particle's own motion; true when it touched one.
 bool resolveParticle(ClothState& s, std::size_t p, const ObstacleSet& obstacles, const ContactParameters& c,
-  double h, bool anyDepth, double supportImpulse = 0.0)
+  double h, bool anyDepth, bool inStep = false)
 {
   bool touched = false;
   for (const auto& obstacle : obstacles)
@@ -65,7 +63,7 @@ bool resolveParticle(ClothState& s, std::size_t p, const ObstacleSet& obstacles,
     SurfacePoint sp;
     if (obstacle->nearest(pos, reach, sp) && sp.distance < c.thickness)
     {
-      respond(s, p, sp, c, h, touched ? 0.0 : supportImpulse); // the support once per particle
+      respond(s, p, sp, c, h, inStep);
       touched = true;
     }
   }
@@ -74,7 +72,7 @@ bool resolveParticle(ClothState& s, std::size_t p, const ObstacleSet& obstacles,
 } // namespace
 
 void resolveObstacleContacts(ClothState& s, const ObstacleSet& obstacles, const ContactParameters& c, double h,
-  ContactField& out, const std::vector<double>* support)
+  ContactField& out, bool inStep)
 {
   const long long n = static_cast<long long>(s.size());
   out.contact.assign(s.size(), 0);
@@ -87,8 +85,7 @@ void resolveObstacleContacts(ClothState& s, const ObstacleSet& obstacles, const 
     int contacts = 0;
     for (std::size_t p = static_cast<std::size_t>(first); p < static_cast<std::size_t>(last); ++p)
     {
-      const double supportImpulse = support ? h * (*support)[p] / s.mass[p] : 0.0;
-      if (!s.pinned[p] && resolveParticle(s, p, obstacles, c, h, false, supportImpulse))
+      if (!s.pinned[p] && resolveParticle(s, p, obstacles, c, h, false, inStep))
       {
         out.contact[p] = 1;
         ++contacts;

@@ -33,13 +33,14 @@ struct ContactField
 /// Moves free particles that are closer than the thickness to an obstacle (or
 /// inside it) out to the thickness along the normal, and applies the impulse
 /// above; h is the step just taken (s). The obstacles must be at the step's end
-/// time (Obstacle::moveTo). Parallel over particles. `support`, when given, is
-/// the normal force (N) the obstacles already exerted on each particle within
-/// the step (the implicit step's repulsion, ObstacleBarrier.h): a particle the
-/// step kept resting on a surface has no approaching velocity left, and its
-/// friction impulse comes from h times that force instead.
+/// time (Obstacle::moveTo). Parallel over particles. inStep: the step itself
+/// held the cloth off the obstacles and applied their friction (the implicit
+/// Euler (Newton) step, ObstacleBarrier.h): then only an approaching normal
+/// velocity is removed, and a particle is put back at the thickness only when
+/// it is deeper than half of it (the step's penalty holds the others a few
+/// micrometres inside, where the next step starts from their balance).
 void resolveObstacleContacts(ClothState& state, const ObstacleSet& obstacles, const ContactParameters& contact,
-  double h, ContactField& out, const std::vector<double>* support = nullptr);
+  double h, ContactField& out, bool inStep = false);
 
 /// What placing a cloth outside the obstacles at the start did.
 struct StartPlacement

@@ -33,7 +33,7 @@ inline void cpuRelax()
 /// How long an idle helper keeps polling for the next job before it sleeps:
 /// long enough to catch the next loop of the same step (microseconds apart),
 /// short enough that an idle pool does not hold a core someone else needs.
-constexpr std::chrono::microseconds HelperSpin{ 20 };
+constexpr std::chrono::microseconds HelperSpin{ 50 };
 
 int defaultThreadCount()
 {

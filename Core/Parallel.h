@@ -9,7 +9,7 @@
 //   - the caller takes part and work is claimed in chunks, so a helper that is
 //     not scheduled simply does no chunk: the caller never waits for a thread
 //     that has not started, only for a chunk that is being worked on;
-//   - helpers spin only briefly (about 20 us) and then block on a condition
+//   - helpers spin only briefly (about 50 us) and then block on a condition
 //     variable, so an idle pool gives its cores back at once.
 // Chunks are fixed by the range and the grain, never by the thread count, and
 // parallelReduce combines the chunks' results in chunk order: results are

@@ -286,12 +286,14 @@ double Simulation::newtonStep(double target)
       State.time = end;
       // After a halving, grow back by 2x per step.
       ProposedStep = std::min(Control.maxStep, 2.0 * h);
-      applyContacts(h, &Newton.potential.obstacleSupport());
+      applyContacts(h, true);
       evaluateForces(Control.maxStep, false);
       checkHealthy("during the step");
       return h;
     }
     ++Solver.rejectedSteps;
+    Solver.iterations += report.linearIterations; // the work of a retried step counts too
+    Solver.newtonIterations += report.iterations;
     proposal = 0.5 * h;
     if (proposal < Control.minStep)
     {
@@ -348,7 +350,7 @@ StartPlacement Simulation::setObstacles(const ObstacleSet& added)
   return placement;
 }
 
-void Simulation::applyContacts(double h, const std::vector<double>* support)
+void Simulation::applyContacts(double h, bool inStep)
 {
   if (Obstacles.empty() && !Model.contact.selfCollision)
   {
@@ -371,7 +373,7 @@ void Simulation::applyContacts(double h, const std::vector<double>* support)
   {
     obstacle->moveTo(State.time);
   }
-  resolveObstacleContacts(State, Obstacles, Model.contact, h, Contacts, support);
+  resolveObstacleContacts(State, Obstacles, Model.contact, h, Contacts, inStep);
   if (leapfrog)
   {
     for (std::size_t p = 0; p < State.size(); ++p)

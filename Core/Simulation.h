@@ -107,9 +107,9 @@ private:
   /// Kinetic energy and fastest speed in Summary from the current velocities.
   void updateKinematics();
   /// After the positions of a step of h moved (before the forces there): the
-  /// obstacle contacts and the self-collision friction; `support` as for
+  /// obstacle contacts and the self-collision friction; inStep as for
   /// resolveObstacleContacts.
-  void applyContacts(double h, const std::vector<double>* support = nullptr);
+  void applyContacts(double h, bool inStep = false);
 
   ModelParameters Model;
   StepControl Control;

@@ -151,9 +151,9 @@ struct StepControl
   // before it is retried with h/2. NewtonSolverTolerance: relative residual at
   // which each iteration's multigrid-preconditioned CG solve stops, in (0, 1)
   // (an inexact Newton step; SolverMaxIterations caps its iterations).
-  double newtonTolerance = 1e-3;
-  int newtonMaxIterations = 20;
-  double newtonSolverTolerance = 1e-2;
+  double newtonTolerance = 1e-2;
+  int newtonMaxIterations = 40;
+  double newtonSolverTolerance = 0.1;
 };
 
 /// The name of an integrator or solver as the GUI shows it ("Semi-Implicit Euler").

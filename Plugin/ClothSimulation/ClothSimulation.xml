@@ -324,23 +324,29 @@
       </IntVectorProperty>
 
       <IntVectorProperty name="Integrator" command="SetIntegrator"
-        number_of_elements="1" default_values="0">
+        number_of_elements="1" default_values="4">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Explicit Euler" />
           <Entry value="1" text="Semi-Implicit Euler" />
           <Entry value="2" text="Leapfrog" />
           <Entry value="3" text="RK4" />
+          <Entry value="4" text="Implicit Euler (Newton)" />
         </EnumerationDomain>
         <Documentation>
           Time integrator (section 3.5). Explicit Euler is the paper's eq. 25: velocities
           from the current forces, then positions from the new velocities (first order;
           its step is bounded by the stiffest vibration, see CFL). Semi-Implicit Euler is
           the paper's eq. 24, the linearised backward Euler step: one linear solve per
-          step (Linear Solver), no stability bound, so stiff fabrics run at steps of up
-          to Max Time Step; it damps the motion slightly (first order). Leapfrog (velocity
-          Verlet) is second order and keeps the energy of an undamped cloth bounded; RK4
-          is fourth order at four force evaluations per step. The explicit methods share
-          the CFL bound.
+          step (Linear Solver), no stability bound, its step set by Max Strain Change; it
+          damps the motion slightly (first order). Leapfrog (velocity Verlet) is second
+          order and keeps the energy of an undamped cloth bounded; RK4 is fourth order at
+          four force evaluations per step. The explicit methods share the CFL bound.
+          Implicit Euler (Newton) is backward Euler solved exactly: each step minimises
+          the step's incremental potential by Newton's method with a line search, each
+          Newton iteration a multigrid-preconditioned CG solve, with obstacle contact
+          inside the minimisation; it takes steps of Max Time Step on real fabrics (a
+          step that does not converge is retried with half the step) and, like every
+          backward Euler step, damps motion it does not resolve.
         </Documentation>
       </IntVectorProperty>
 
@@ -378,11 +384,11 @@
         number_of_elements="1" default_values="500">
         <IntRangeDomain name="range" min="1" max="100000" />
         <Documentation>
-          Semi-implicit step: most CG iterations or Gauss-Seidel sweeps per solve (at
-          least 1).
+          Semi-implicit step: most CG iterations or Gauss-Seidel sweeps per solve;
+          Implicit Euler (Newton): most CG iterations per Newton iteration (at least 1).
         </Documentation>
         <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Integrator" value="1" />
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Integrator" values="1 4" />
         </Hints>
       </IntVectorProperty>
 
@@ -397,6 +403,48 @@
         </Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Integrator" value="1" />
+        </Hints>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="NewtonTolerance" label="Newton Tolerance" command="SetNewtonTolerance"
+        number_of_elements="1" default_values="0.01">
+        <DoubleRangeDomain name="range" min="1e-09" max="1" />
+        <Documentation>
+          Implicit Euler (Newton): a step's Newton iterations stop when the last Newton
+          step, taken whole, moved no particle more than this fraction of Spacing
+          (greater than 0; 0.01 of a 1.6 cm spacing is 0.16 mm), or when the remaining
+          force imbalance could not move one that far.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Integrator" value="4" />
+        </Hints>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="NewtonMaxIterations" label="Newton Max Iterations" command="SetNewtonMaxIterations"
+        number_of_elements="1" default_values="40">
+        <IntRangeDomain name="range" min="1" max="1000" />
+        <Documentation>
+          Implicit Euler (Newton): the most Newton iterations of one step (at least 1). A
+          step that has not converged by then is retried with half the step, and the
+          next steps grow back to Max Time Step; RejectedSteps counts the retries. Below
+          Min Time Step the run stops with an error and keeps the last good state.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Integrator" value="4" />
+        </Hints>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="NewtonSolverTolerance" label="Newton Solver Tolerance" command="SetNewtonSolverTolerance"
+        number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="1e-14" max="0.5" />
+        <Documentation>
+          Implicit Euler (Newton): each Newton iteration's conjugate-gradient solve stops
+          when its residual is this fraction of the right-hand side (greater than 0,
+          below 1); the Newton iterations correct what a loose solve leaves. The field
+          data NewtonIterations and SolverIterations report the last step.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Integrator" value="4" />
         </Hints>
       </DoubleVectorProperty>
 
@@ -491,12 +539,14 @@
       </DoubleVectorProperty>
 
       <DoubleVectorProperty name="MaxTimeStep" label="Max Time Step" command="SetMaxTimeStep"
-        number_of_elements="1" default_values="0.001">
+        number_of_elements="1" default_values="0.04">
         <DoubleRangeDomain name="range" min="1e-08" max="0.1" />
         <Documentation>
-          Largest allowed time step, in s (at least MinTimeStep). The explicit methods
-          rarely reach it on a stiff fabric; the semi-implicit step does, so raise it
-          (e.g. to 0.01) to let that step take frame-sized steps.
+          Largest allowed time step, in s (at least MinTimeStep). Implicit Euler (Newton)
+          takes it (one step per 0.04 s output frame by default), halved only for a step
+          that does not converge. The explicit methods are bounded by their stability
+          (CFL) far below it on a real fabric; the semi-implicit step by Max Strain
+          Change.
         </Documentation>
       </DoubleVectorProperty>
 
@@ -560,6 +610,9 @@
         <Property name="SolverTolerance" />
         <Property name="SolverMaxIterations" />
         <Property name="MaxStrainChange" />
+        <Property name="NewtonTolerance" />
+        <Property name="NewtonMaxIterations" />
+        <Property name="NewtonSolverTolerance" />
         <Property name="Duration" />
         <Property name="OutputInterval" />
         <Property name="CFL" />

@@ -259,20 +259,21 @@ void addContactReport(const cloth::Simulation& sim, int scene, vtkPolyData* outp
   }
 }
 
-/// The integrator in use and the semi-implicit step's linear solves (zeros for
-/// the explicit methods) as field data.
+/// The integrator in use and the implicit steps' solves (zeros for the
+/// explicit methods) as field data.
 void addIntegratorReport(const cloth::Simulation& sim, vtkFieldData* fd)
 {
   vtkNew<vtkStringArray> integrator;
   integrator->SetName("Integrator");
   integrator->InsertNextValue(cloth::integratorName(sim.stepControl().integrator));
   fd->AddArray(integrator);
-  // The semi-implicit step's linear solves (zero for the explicit methods).
   const cloth::Simulation::SolverStatistics& solver = sim.solverStatistics();
   addScalar(fd, "SolverIterations", solver.last.iterations);
   addScalar(fd, "SolverResidual", solver.last.residual);
   addScalar(fd, "SolverIterationsTotal", static_cast<double>(solver.iterations));
   addScalar(fd, "RejectedSteps", static_cast<double>(solver.rejectedSteps));
+  addScalar(fd, "NewtonIterations", solver.lastNewtonIterations);
+  addScalar(fd, "NewtonIterationsTotal", static_cast<double>(solver.newtonIterations));
 }
 
 /// The KES test's loop as a table in KES units (the columns of a loop CSV, so a
@@ -340,11 +341,14 @@ vtkClothSimulation::vtkClothSimulation()
   , C3(0.0)
   , Wind{ 0.0, 0.0, 0.0 }
   , Pinning(PIN_TOP_CORNERS)
-  , Integrator(EXPLICIT_EULER)
+  , Integrator(IMPLICIT_EULER_NEWTON)
   , LinearSolver(CONJUGATE_GRADIENT)
   , SolverTolerance(1e-6)
   , SolverMaxIterations(500)
   , MaxStrainChange(0.01)
+  , NewtonTolerance(cloth::StepControl{}.newtonTolerance)
+  , NewtonMaxIterations(cloth::StepControl{}.newtonMaxIterations)
+  , NewtonSolverTolerance(cloth::StepControl{}.newtonSolverTolerance)
   , Thickness(0.005)
   , Friction{ 0.3, 0.25 }
   , Restitution(0.0)
@@ -354,7 +358,7 @@ vtkClothSimulation::vtkClothSimulation()
   , OutputInterval(0.04)
   , CFL(0.5)
   , MinTimeStep(1e-8)
-  , MaxTimeStep(1e-3)
+  , MaxTimeStep(0.04)
   , StepsComputed(0)
   , Internals(new vtkInternals)
 {
@@ -787,6 +791,9 @@ void vtkClothSimulation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SolverTolerance: " << this->SolverTolerance << "\n";
   os << indent << "SolverMaxIterations: " << this->SolverMaxIterations << "\n";
   os << indent << "MaxStrainChange: " << this->MaxStrainChange << "\n";
+  os << indent << "NewtonTolerance: " << this->NewtonTolerance << "\n";
+  os << indent << "NewtonMaxIterations: " << this->NewtonMaxIterations << "\n";
+  os << indent << "NewtonSolverTolerance: " << this->NewtonSolverTolerance << "\n";
   os << indent << "Thickness: " << this->Thickness << " m\n";
   os << indent << "Friction: " << this->Friction[0] << " " << this->Friction[1] << "\n";
   os << indent << "Restitution: " << this->Restitution << "\n";

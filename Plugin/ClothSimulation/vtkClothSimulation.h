@@ -93,7 +93,8 @@ public:
     EXPLICIT_EULER = 0,      // eq. 25, first order
     SEMI_IMPLICIT_EULER = 1, // eq. 24, linearised backward Euler, first order
     LEAPFROG = 2,            // velocity Verlet, second order
-    RUNGE_KUTTA_4 = 3        // classical RK4, fourth order
+    RUNGE_KUTTA_4 = 3,       // classical RK4, fourth order
+    IMPLICIT_EULER_NEWTON = 4 // backward Euler solved by Newton's method, first order
   };
 
   /// Linear solver choices of the semi-implicit step (LinearSolver property).
@@ -253,7 +254,8 @@ public:
   ///@}
 
   ///@{
-  /// Time integrator (IntegratorType). Default EXPLICIT_EULER (the paper's eq. 25).
+  /// Time integrator (IntegratorType). Default IMPLICIT_EULER_NEWTON, the fastest
+  /// on real fabrics (README, "Integrators"); EXPLICIT_EULER is the paper's eq. 25.
   vtkSetMacro(Integrator, int);
   vtkGetMacro(Integrator, int);
   ///@}
@@ -261,8 +263,9 @@ public:
   ///@{
   /// Semi-implicit step only: the linear solver (LinearSolverType, default
   /// CONJUGATE_GRADIENT), its relative residual tolerance (default 1e-6) and
-  /// iteration cap (default 500), and the largest change of a segment's strain
-  /// one step may make (default 0.01) before it is retried shorter.
+  /// iteration cap (default 500; also the cap of each Newton iteration's solve),
+  /// and the largest change of a segment's strain one step may make (default
+  /// 0.01) before it is retried shorter.
   vtkSetMacro(LinearSolver, int);
   vtkGetMacro(LinearSolver, int);
   vtkSetMacro(SolverTolerance, double);
@@ -271,6 +274,22 @@ public:
   vtkGetMacro(SolverMaxIterations, int);
   vtkSetMacro(MaxStrainChange, double);
   vtkGetMacro(MaxStrainChange, double);
+  ///@}
+
+  ///@{
+  /// Implicit Euler (Newton) only (Core/NewtonImplicitEuler.h). NewtonTolerance:
+  /// Newton's method stops when no particle moved more than this fraction of
+  /// Spacing in its last Newton step (> 0; default 1e-2). NewtonMaxIterations: the
+  /// most Newton iterations of a step before it is retried with half the step
+  /// (>= 1; default 40). NewtonSolverTolerance: relative residual at which each
+  /// iteration's multigrid-preconditioned CG solve stops, in (0, 1) (default
+  /// 0.1).
+  vtkSetMacro(NewtonTolerance, double);
+  vtkGetMacro(NewtonTolerance, double);
+  vtkSetMacro(NewtonMaxIterations, int);
+  vtkGetMacro(NewtonMaxIterations, int);
+  vtkSetMacro(NewtonSolverTolerance, double);
+  vtkGetMacro(NewtonSolverTolerance, double);
   ///@}
 
   ///@{
@@ -316,7 +335,7 @@ public:
 
   ///@{
   /// Bounds of the adaptive time step, s (0 < MinTimeStep <= MaxTimeStep).
-  /// Defaults 1e-8 and 1e-3. A configuration needing a step below MinTimeStep
+  /// Defaults 1e-8 and 0.04. A configuration needing a step below MinTimeStep
   /// stops the run with an error.
   vtkSetMacro(MinTimeStep, double);
   vtkGetMacro(MinTimeStep, double);
@@ -365,6 +384,9 @@ protected:
   double SolverTolerance;
   int SolverMaxIterations;
   double MaxStrainChange;
+  double NewtonTolerance;
+  int NewtonMaxIterations;
+  double NewtonSolverTolerance;
   double Thickness;
   double Friction[2];
   double Restitution;

@@ -119,6 +119,9 @@ StepControl stepControl(vtkClothSimulation* source)
   control.solverTolerance = source->GetSolverTolerance();
   control.solverMaxIterations = source->GetSolverMaxIterations();
   control.maxStrainChange = source->GetMaxStrainChange();
+  control.newtonTolerance = source->GetNewtonTolerance();
+  control.newtonMaxIterations = source->GetNewtonMaxIterations();
+  control.newtonSolverTolerance = source->GetNewtonSolverTolerance();
   control.cfl = source->GetCFL();
   control.minStep = source->GetMinTimeStep();
   control.maxStep = source->GetMaxTimeStep();

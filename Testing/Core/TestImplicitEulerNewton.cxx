@@ -155,7 +155,7 @@ TEST(IncrementalPotential, GradientIsTheDerivativeOfTheEnergyOnRandomConfigurati
     StepStart setup = randomSetup(seed);
     IncrementalPotential potential;
     const ObstacleSet none;
-    potential.begin(setup.start, setup.forces, setup.model, Step, none);
+    potential.begin(setup.start, setup.forces, setup.model, Step, none, {});
     ClothState x = trialPoint(setup.start, 0.05, seed + 5);
     Eigen::VectorXd gradient;
     ASSERT_TRUE(std::isfinite(potential.evaluate(x, &gradient)));
@@ -198,7 +198,7 @@ TEST(IncrementalPotential, ItsStationaryPointIsTheBackwardEulerStep)
   m.c3 = 0.0;
   IncrementalPotential potential;
   const ObstacleSet none;
-  potential.begin(setup.start, setup.forces, m, Step, none);
+  potential.begin(setup.start, setup.forces, m, Step, none, {});
   ClothState x = trialPoint(setup.start, 0.05, 8);
   Eigen::VectorXd gradient;
   potential.evaluate(x, &gradient);
@@ -236,7 +236,7 @@ TEST(IncrementalPotential, ExactHessianIsTheDerivativeOfTheGradient)
     StepStart setup = randomSetup(seed);
     IncrementalPotential potential;
     const ObstacleSet none;
-    potential.begin(setup.start, setup.forces, setup.model, Step, none);
+    potential.begin(setup.start, setup.forces, setup.model, Step, none, {});
     const ClothState x = trialPoint(setup.start, 0.05, seed + 9);
     Eigen::VectorXd gradient;
     potential.evaluate(x, &gradient);
@@ -292,7 +292,7 @@ TEST(IncrementalPotential, DefiniteHessianIsPositiveDefiniteAndExactWhereNothing
   StepStart setup = randomSetup(13);
   IncrementalPotential potential;
   const ObstacleSet none;
-  potential.begin(setup.start, setup.forces, setup.model, Step, none);
+  potential.begin(setup.start, setup.forces, setup.model, Step, none, {});
   ClothState x = trialPoint(setup.start, 0.05, 14);
   potential.evaluate(x, nullptr);
   BlockStencilMatrix hessian;
@@ -314,7 +314,7 @@ TEST(IncrementalPotential, DefiniteHessianIsPositiveDefiniteAndExactWhereNothing
   }
   ForceField f;
   computeForces(flat, elastic, 0.0, f);
-  potential.begin(flat, f, elastic, Step, none);
+  potential.begin(flat, f, elastic, Step, none, {});
   potential.evaluate(flat, nullptr);
   BlockStencilMatrix exact;
   potential.assembleHessian(flat, hessian);
@@ -345,7 +345,7 @@ TEST(IncrementalPotential, ObstacleRepulsionIsTheGradientOfRAndAMoveThroughASurf
   ForceField f;
   computeForces(s, model, 0.0, f);
   IncrementalPotential potential;
-  potential.begin(s, f, model, Step, ball);
+  potential.begin(s, f, model, Step, ball, {});
   Eigen::VectorXd gradient;
   ASSERT_TRUE(std::isfinite(potential.evaluate(s, &gradient)));
   const std::size_t centre = s.grid.index(2, 2);
@@ -383,7 +383,7 @@ TEST(Multigrid, VCycleIsASymmetricPositiveDefinitePreconditionerThatMatchesADire
     Simulation sim(scene, cotton(), newton(0.02));
     sim.advanceTo(0.1);
     IncrementalPotential potential;
-    potential.begin(sim.state(), sim.forces(), sim.model(), 0.02, sim.obstacles());
+    potential.begin(sim.state(), sim.forces(), sim.model(), 0.02, sim.obstacles(), {});
     Eigen::VectorXd gradient;
     potential.evaluate(sim.state(), &gradient);
     BlockStencilMatrix hessian;
@@ -415,19 +415,21 @@ TEST(Multigrid, VCycleIsASymmetricPositiveDefinitePreconditionerThatMatchesADire
     Eigen::VectorXd ma = paddedZero(g), mb = paddedZero(g);
     multigrid.apply(a, ma);
     multigrid.apply(b, mb);
-    EXPECT_NEAR(a.dot(mb), b.dot(ma), 1e-9 * std::abs(a.dot(mb)));
+    // Symmetric to single precision, the V-cycle's arithmetic (BlockStencilMatrix.h).
+    EXPECT_NEAR(a.dot(mb), b.dot(ma), 1e-4 * std::abs(a.dot(mb)));
     EXPECT_GT(a.dot(ma), 0.0);
     EXPECT_GT(b.dot(mb), 0.0);
 
-    // Preconditioned CG to 1e-10 against a sparse Cholesky factorisation of
-    // the same matrix; the fixed particles' correction is exactly zero.
+    // Preconditioned CG to 1e-6 (the products are in single precision) against
+    // a sparse Cholesky factorisation of the same matrix in double; the fixed
+    // particles' correction is exactly zero.
     Eigen::VectorXd x = paddedZero(g);
     const Eigen::VectorXd rhs = -gradient;
     const SolveReport solve = preconditionedConjugateGradient(
       [&](const Eigen::VectorXd& p, Eigen::VectorXd& out) { hessian.multiply(p, out); },
-      [&](const Eigen::VectorXd& r, Eigen::VectorXd& out) { multigrid.apply(r, out); }, rhs, x, 1e-10, 200);
+      [&](const Eigen::VectorXd& r, Eigen::VectorXd& out) { multigrid.apply(r, out); }, rhs, x, 1e-6, 200);
     ASSERT_TRUE(solve.converged) << solve.residual;
-    EXPECT_LT(solve.iterations, 60); // ten orders of magnitude
+    EXPECT_LT(solve.iterations, 60);
     const Eigen::SparseMatrix<double> sparse = dense(hessian).sparseView();
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> direct(sparse);
     ASSERT_EQ(direct.info(), Eigen::Success);
@@ -455,18 +457,22 @@ TEST(Multigrid, VCycleIsASymmetricPositiveDefinitePreconditionerThatMatchesADire
         }
       }
     }
-    EXPECT_LT(difference, 1e-7 * largest) << (kind == SceneKind::Cusick ? "Cusick" : "hanging");
+    EXPECT_LT(difference, 1e-3 * largest) << (kind == SceneKind::Cusick ? "Cusick" : "hanging");
   }
 }
 
 TEST(Multigrid, IterationsPerNewtonIterationDoNotGrowWithTheGrid)
 {
   // The first 0.3 s of the hanging cotton, where the cloth falls into its pins
-  // and Newton works hardest, at 33^2, 65^2 and 129^2 particles.
+  // and Newton works hardest, at 33^2, 65^2 and 129^2 particles, each solve to
+  // a relative residual of 1e-2 (the default 0.1 takes 2 to 4 iterations,
+  // too few to show a trend).
   std::vector<double> perNewton;
   for (int n : { 33, 65, 129 })
   {
-    Simulation sim(hanging(n), cotton(), newton(0.02));
+    StepControl control = newton(0.02);
+    control.newtonSolverTolerance = 1e-2;
+    Simulation sim(hanging(n), cotton(), control);
     sim.advanceTo(0.3);
     const auto& solver = sim.solverStatistics();
     ASSERT_GT(solver.newtonIterations, 0);

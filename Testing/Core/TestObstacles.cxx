@@ -51,7 +51,7 @@ StepControl controlFor(Integrator integrator)
 {
   StepControl c;
   c.integrator = integrator;
-  c.maxStep = integrator == Integrator::SemiImplicitEuler ? 5e-3 : 1e-3;
+  c.maxStep = integrator == Integrator::SemiImplicitEuler ? 5e-3 : (integrator == Integrator::ImplicitEulerNewton ? 0.02 : 1e-3);
   return c;
 }
 } // namespace
@@ -247,7 +247,7 @@ TEST_P(DropOnSphere, ClothComesToRestOnTheSphereNeverDeeperThanATenthOfTheThickn
 
 INSTANTIATE_TEST_SUITE_P(EveryIntegrator, DropOnSphere,
   ::testing::Values(Integrator::ExplicitEuler, Integrator::SemiImplicitEuler, Integrator::Leapfrog,
-    Integrator::RungeKutta4),
+    Integrator::RungeKutta4, Integrator::ImplicitEulerNewton),
   [](const ::testing::TestParamInfo<Integrator>& info) {
     std::string name = integratorName(info.param);
     name.erase(std::remove_if(name.begin(), name.end(), [](char c) { return !std::isalnum(c); }), name.end());

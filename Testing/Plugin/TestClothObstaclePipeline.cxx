@@ -175,7 +175,7 @@ void testMovingObstacleIsFollowed()
   const double h = source->GetThickness();
   for (int i : { 0, 8, 16 })
   {
-    CHECK(std::abs(pointZ(source, i, 8) - (plateTop + h)) < 1e-3, "the rising plate carries the sheet, row " << i);
+    CHECK(std::abs(pointZ(source, i, 8) - (plateTop + h)) < 1e-3, "the rising plate carries the sheet, row " << i << ": z " << pointZ(source, i, 8) << " m, plate top " << plateTop << " m");
   }
   CHECK(field(source, "MinObstacleDistance") >= 0.9 * h, "and the sheet is not inside it");
   // An edit upstream restarts the run from t = 0.

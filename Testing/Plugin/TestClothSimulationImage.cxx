@@ -1,4 +1,5 @@
-// Regression image of the default hanging cloth (65 x 65, 1 m x 1 m, default C0)
+// Regression image of the default hanging cloth (65 x 65, 1 m x 1 m, default C0,
+// the default Implicit Euler (Newton) step)
 // after 1 s, coloured by Strain, seen along +y. Compared with
 // Testing/Data/Baseline/TestClothSimulationImage.png by vtkRegressionTestImage.
 #include "vtkClothSimulation.h"

@@ -70,13 +70,15 @@ void testTimeSteps()
   CHECK(field(source, "StepCount") == steps1, "going back re-simulates from 0 to the same state");
   CHECK(source->GetStepsComputed() == steps2 + steps1, "the reset cost exactly steps1 steps");
 
-  // Property change: reset.
+  // Property change: reset. At t = 0.1 s the cloth is still falling freely
+  // (with the default 0.04 s implicit step), so stiffness shows from t = 0.2 s.
+  source->UpdateTimeStep(0.2);
   const vtkIdType before = source->GetStepsComputed();
   const double z0 = source->GetOutput()->GetBounds()[4];
   source->SetC0(4000.0);
-  source->UpdateTimeStep(0.1);
+  source->UpdateTimeStep(0.2);
   CHECK(source->GetStepsComputed() > before, "a property change re-simulates");
-  CHECK(field(source, "SimulationTime") == 0.1, "still at the requested time");
+  CHECK(field(source, "SimulationTime") == 0.2, "still at the requested time");
   CHECK(source->GetOutput()->GetBounds()[4] > z0, "a stiffer cloth hangs less far down");
 }
 
@@ -114,19 +116,22 @@ void testOutput()
 }
 
 /// Switching the Integrator property rebuilds and re-runs the cloth with that
-/// method: the field data names it, the semi-implicit step reports its solves,
-/// and all four drape the same way.
+/// method: the field data names it, the implicit steps report their solves,
+/// and all five drape the same way.
 void testIntegrators()
 {
-  const char* names[] = { "Explicit Euler", "Semi-Implicit Euler", "Leapfrog", "RK4" };
+  const char* names[] = { "Explicit Euler", "Semi-Implicit Euler", "Leapfrog", "RK4",
+    "Implicit Euler (Newton)" };
+  const int newton = vtkClothSimulation::IMPLICIT_EULER_NEWTON;
   auto source = smallSource();
   source->SetMaterial(vtkClothSimulation::MATERIAL_COTTON);
   std::vector<double> bottomZ;
   std::vector<double> steps;
-  for (int integrator = 0; integrator < 4; ++integrator)
+  for (int integrator = 0; integrator <= newton; ++integrator)
   {
+    const bool semiImplicit = integrator == vtkClothSimulation::SEMI_IMPLICIT_EULER;
     source->SetIntegrator(integrator);
-    source->SetMaxTimeStep(integrator == vtkClothSimulation::SEMI_IMPLICIT_EULER ? 0.01 : 0.001);
+    source->SetMaxTimeStep(integrator == newton ? 0.04 : semiImplicit ? 0.01 : 0.001);
     ErrorLog log(source);
     source->UpdateTimeStep(0.3);
     vtkAbstractArray* name = source->GetOutput()->GetFieldData()->GetAbstractArray("Integrator");
@@ -135,19 +140,24 @@ void testIntegrators()
     CHECK(source->GetCachedTime() == 0.3, names[integrator] << " ran to t = 0.3 s");
     bottomZ.push_back(source->GetOutput()->GetPoint(8)[2]); // middle of the free bottom edge
     steps.push_back(field(source, "StepCount"));
-    const bool implicit = integrator == vtkClothSimulation::SEMI_IMPLICIT_EULER;
+    const bool implicit = semiImplicit || integrator == newton;
     CHECK(implicit ? field(source, "SolverIterations") > 0 : field(source, "SolverIterations") == 0,
       names[integrator] << ": SolverIterations " << field(source, "SolverIterations"));
-    CHECK(field(source, "SolverResidual") <= (implicit ? 1e-6 : 0.0),
+    // The Newton step's CG stops at a relative residual of NewtonSolverTolerance.
+    const double residualBound = semiImplicit ? 1e-6 : integrator == newton ? source->GetNewtonSolverTolerance() : 0.0;
+    CHECK(field(source, "SolverResidual") <= residualBound,
       names[integrator] << ": SolverResidual " << field(source, "SolverResidual"));
+    CHECK((integrator == newton) == (field(source, "NewtonIterations") > 0),
+      names[integrator] << ": NewtonIterations " << field(source, "NewtonIterations"));
   }
-  for (int integrator = 1; integrator < 4; ++integrator)
+  for (int integrator = 1; integrator <= newton; ++integrator)
   {
     CHECK(std::abs(bottomZ[integrator] - bottomZ[0]) < 0.02,
       names[integrator] << " bottom edge at z = " << bottomZ[integrator] << " m, explicit Euler at " << bottomZ[0]);
   }
   CHECK(steps[1] * 20 < steps[0], "the semi-implicit step takes 20x fewer steps (" << steps[1] << " vs " << steps[0] << ")");
   CHECK(steps[3] < steps[0], "RK4's larger stability limit takes fewer steps than Euler");
+  CHECK(steps[newton] * 20 < steps[0], "the Newton step takes 20x fewer steps than explicit Euler's");
 }
 
 void testBadInput()
@@ -271,8 +281,11 @@ void testMaterialFile()
   typed->SetShearK(1.5);          // G = 1.5 gf/cm/deg
   typed->SetShearD(-1.0);         // 2HG = 2 gf/cm
   typed->UpdateTimeStep(0.2);
+  // The file's units convert with a last-digit rounding difference (12 mg/cm^2
+  // -> 0.12 kg/m^2); the default Newton step solves in single precision, so the
+  // shapes agree to the solver's precision (metres), not bit for bit.
   CHECK(field(fromFile, "StepCount") == field(typed, "StepCount"), "same steps from file and properties");
-  CHECK(std::abs(fromFile->GetOutput()->GetBounds()[4] - typed->GetOutput()->GetBounds()[4]) < 1e-12,
+  CHECK(std::abs(fromFile->GetOutput()->GetBounds()[4] - typed->GetOutput()->GetBounds()[4]) < 1e-6,
     "same shape from file and properties");
 
   // A preset is its shipped file, compiled in; wool drapes differently from cotton.
@@ -326,7 +339,7 @@ void testMaterialFile()
   fitted->SetMaterialFile(loop.c_str());
   fitted->UpdateTimeStep(0.2);
   CHECK(field(fitted, "StepCount") == field(fromFile, "StepCount"), "the fitted loop runs as cotton.kes");
-  CHECK(std::abs(fitted->GetOutput()->GetBounds()[4] - fromFile->GetOutput()->GetBounds()[4]) < 1e-9,
+  CHECK(std::abs(fitted->GetOutput()->GetBounds()[4] - fromFile->GetOutput()->GetBounds()[4]) < 1e-6,
     "and gives its shape");
   CHECK(field(fitted, "LoopFitRmsError") >= 0.0 && field(fitted, "LoopFitRmsError") < 1e-6,
     "the fit's rms error is reported, N: " << field(fitted, "LoopFitRmsError"));

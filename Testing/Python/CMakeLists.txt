@@ -29,7 +29,7 @@ set_tests_properties(Python.TestClothsimOutput PROPERTIES
 add_test(NAME Apps.ClothsimJson
   COMMAND clothsim --resolution 17 17 --spacing 0.0625 --duration 0.1 --no-output --threads 2 --quiet)
 set_tests_properties(Apps.ClothsimJson PROPERTIES PASS_REGULAR_EXPRESSION
-  "\"particles\": 289, \"threads\": 2, \"integrator\": \"Explicit Euler\", \"steps\": [1-9][0-9]*, .*\"simulated_s\": 0.1, \"wall_s\": [0-9.e-]+, \"particle_steps_per_s\": [0-9.e+]+, .*\"max_strain\": [0-9.e-]+, .*\"min_z\": -?[0-9.e-]+")
+  "\"particles\": 289, \"threads\": 2, \"integrator\": \"Implicit Euler \\(Newton\\)\", \"steps\": [1-9][0-9]*, .*\"newton_iterations\": [1-9][0-9]*, .*\"simulated_s\": 0.1, \"wall_s\": [0-9.e-]+, \"particle_steps_per_s\": [0-9.e+]+, .*\"max_strain\": [0-9.e-]+, .*\"min_z\": -?[0-9.e-]+")
 add_test(NAME Apps.ClothsimRejectsBadOption COMMAND clothsim --resolution 65 x)
 set_tests_properties(Apps.ClothsimRejectsBadOption PROPERTIES PASS_REGULAR_EXPRESSION
   "--resolution expects an integer, got 'x'")
@@ -60,7 +60,7 @@ foreach(solver IN ITEMS cg gauss-seidel)
 endforeach()
 add_test(NAME Apps.ClothsimRejectsUnknownIntegrator COMMAND clothsim --integrator verlet)
 set_tests_properties(Apps.ClothsimRejectsUnknownIntegrator PROPERTIES PASS_REGULAR_EXPRESSION
-  "unknown integrator 'verlet' \\(available: explicit-euler, semi-implicit-euler, leapfrog, rk4\\)")
+  "unknown integrator 'verlet' \\(available: explicit-euler, semi-implicit-euler, leapfrog, rk4, implicit-euler-newton\\)")
 
 # The shipped example script keeps working (documentation, not physics).
 add_test(NAME Python.ExampleC0Study

@@ -1,8 +1,9 @@
 """pvpython: switching integrators as a ParaView user does, by the names the
-properties panel shows. Each of the four runs the Cotton cloth to the same
-time; the semi-implicit one, with each linear solver, reports its solves in the
-field data, takes far fewer steps and drapes like the explicit one; a solver
-that cannot converge gives an error naming the solver."""
+properties panel shows. Each of the five runs the Cotton cloth to the same
+time; the implicit ones (the semi-implicit step with each linear solver, and
+the default Newton step) report their solves in the field data, take far fewer
+steps and drape like the explicit one; a solver that cannot converge gives an
+error naming the solver."""
 from paraview import servermanager
 import ClothTestSupport as support
 
@@ -13,8 +14,10 @@ checks = support.Checks()
 cloth = ClothSimulation(Resolution=[17, 17], Spacing=1.0 / 16, Material="Cotton", Duration=0.2,
                         OutputInterval=0.1)
 domain = cloth.GetProperty("Integrator").Available
-checks.check(list(domain) == ["Explicit Euler", "Semi-Implicit Euler", "Leapfrog", "RK4"],
-             "the Integrator menu offers the four methods, got %s" % list(domain))
+checks.check(list(domain) == ["Explicit Euler", "Semi-Implicit Euler", "Leapfrog", "RK4", "Implicit Euler (Newton)"],
+             "the Integrator menu offers the five methods, got %s" % list(domain))
+checks.check(cloth.Integrator == "Implicit Euler (Newton)" and cloth.MaxTimeStep == 0.04,
+             "the default is the Newton step with MaxTimeStep 0.04 s, got %s, %g" % (cloth.Integrator, cloth.MaxTimeStep))
 
 
 def run(**properties):
@@ -47,6 +50,16 @@ for solver in ["Conjugate Gradient", "Gauss-Seidel"]:
     explicit_z, explicit_steps = results["Explicit Euler"]
     checks.check(steps * 20 < explicit_steps, "%s: %d steps against %d explicit" % (solver, steps, explicit_steps))
     checks.check(abs(z - explicit_z) < 0.02, "%s: bottom edge at z = %g m, explicit %g m" % (solver, z, explicit_z))
+
+errors, out, fd = run(Integrator="Implicit Euler (Newton)", MaxTimeStep=0.04)
+checks.check(errors == "", "the Newton step ran without error (%r)" % errors[:200])
+newton = fd.GetArray("NewtonIterations").GetValue(0)
+checks.check(newton > 0 and fd.GetArray("SolverIterations").GetValue(0) > 0,
+             "the Newton step reports %g Newton iterations and its CG iterations" % newton)
+z, steps = out.GetPoint(8)[2], fd.GetArray("StepCount").GetValue(0)
+explicit_z, explicit_steps = results["Explicit Euler"]
+checks.check(steps * 20 < explicit_steps, "Newton: %d steps against %d explicit" % (steps, explicit_steps))
+checks.check(abs(z - explicit_z) < 0.02, "Newton: bottom edge at z = %g m, explicit %g m" % (z, explicit_z))
 
 # One CG iteration cannot reach 1e-14: the run stops with the solver named.
 errors, out, fd = run(Integrator="Semi-Implicit Euler", LinearSolver="Conjugate Gradient",
