@@ -483,12 +483,57 @@ TEST(Multigrid, IterationsPerNewtonIterationDoNotGrowWithTheGrid)
   EXPECT_LE(perNewton[2], 20.0);
 }
 
+namespace
+{
+/// The front ends' defaults (ParaView's properties, clothsim's options): the
+/// Newton step at MaxTimeStep 0.04 s.
+StepControl frontEndDefaults()
+{
+  return newton(0.04);
+}
+
+ModelParameters fabric(MaterialPreset preset)
+{
+  ModelParameters model; // the Custom fabric: the individual properties' defaults
+  if (preset != MaterialPreset::Custom)
+  {
+    applyMaterial(materialPreset(preset), model);
+  }
+  return model;
+}
+
+SceneParameters scene(SceneKind kind, int n)
+{
+  SceneParameters s = hanging(n);
+  s.kind = kind;
+  return s;
+}
+
+struct RobustnessCase
+{
+  const char* sceneName;
+  SceneKind scene;
+  MaterialPreset fabric;
+};
+
+std::string caseName(const testing::TestParamInfo<RobustnessCase>& info)
+{
+  std::string fabricName = materialPresetName(info.param.fabric);
+  fabricName.erase(std::remove(fabricName.begin(), fabricName.end(), '-'), fabricName.end());
+  return std::string(info.param.sceneName) + "_" + fabricName;
+}
+
+class TenSecondsAtTheDefaults : public testing::TestWithParam<RobustnessCase>
+{
+};
+} // namespace
+
 TEST(ImplicitEulerNewton, HangingCottonMatchesAFineReferenceWithin5mm)
 {
   // The default step against the same method at an eighth of it with tight
   // tolerances, after 1 s of the 65 x 65 cotton cloth.
-  Simulation coarse(hanging(65), cotton(), newton(0.02));
-  StepControl fine = newton(0.0025);
+  Simulation coarse(hanging(65), cotton(), frontEndDefaults());
+  StepControl fine = newton(frontEndDefaults().maxStep / 8.0);
   fine.newtonTolerance = 1e-5;
   fine.newtonSolverTolerance = 1e-5;
   Simulation reference(hanging(65), cotton(), fine);
@@ -517,6 +562,40 @@ TEST(ImplicitEulerNewton, HangingCottonMatchesAFineReferenceWithin5mm)
   EXPECT_LT(strainMax, 0.05);
   EXPECT_EQ(coarse.solverStatistics().rejectedSteps, 0);
 }
+
+TEST_P(TenSecondsAtTheDefaults, RunWithoutAFailedStep)
+{
+  // 10 s at the front ends' defaults end without a SimulationError (a step
+  // halved below MinTimeStep, or a state that is no longer finite) and with
+  // the cloth in one piece; halvings are allowed and counted. 25 x 25 keeps
+  // the suite short; README, "Integrators", gives the 65 x 65 figures.
+  const RobustnessCase c = GetParam();
+  Simulation sim(scene(c.scene, 25), fabric(c.fabric), frontEndDefaults());
+  ASSERT_NO_THROW(sim.advanceTo(10.0));
+  EXPECT_DOUBLE_EQ(sim.state().time, 10.0);
+  EXPECT_LT(sim.summary().strainMax, 0.1);
+  const Simulation::SolverStatistics& stats = sim.solverStatistics();
+  RecordProperty("RejectedSteps", stats.rejectedSteps);
+  // At most one step in ten halved: the step size did not collapse.
+  EXPECT_LT(stats.rejectedSteps, sim.state().stepCount / 10 + 1) << stats.rejectedSteps << " halvings";
+}
+
+INSTANTIATE_TEST_SUITE_P(ImplicitEulerNewton, TenSecondsAtTheDefaults,
+  testing::ValuesIn([] {
+    std::vector<RobustnessCase> cases;
+    const std::pair<const char*, SceneKind> scenes[] = { { "Hanging", SceneKind::Hanging },
+      { "SphereDrape", SceneKind::SphereDrape }, { "Cusick", SceneKind::Cusick } };
+    for (const auto& s : scenes)
+    {
+      for (MaterialPreset f :
+        { MaterialPreset::Cotton, MaterialPreset::Wool, MaterialPreset::WoolPolyester, MaterialPreset::Custom })
+      {
+        cases.push_back({ s.first, s.second, f });
+      }
+    }
+    return cases;
+  }()),
+  caseName);
 
 TEST(ImplicitEulerNewton, ResultDoesNotDependOnThreadCount)
 {
