@@ -107,8 +107,9 @@ DC and the number of nodes (folds).
                             (default 500; also each Newton iteration's CG)
   --max-strain-change E     semi-implicit step: largest strain change per step
                             (default 0.01)
-  --newton-tolerance R      implicit-euler-newton: stop when a Newton step moves
-                            no particle more than R x spacing (default 1e-2)
+  --newton-tolerance R      implicit-euler-newton: stop when a full Newton step
+                            moves no particle more than R x spacing, or the force
+                            imbalance left could not (default 1e-2)
   --newton-max-iterations N Newton iterations before a step is retried with half
                             the step (default 40)
   --newton-solver-tolerance R  relative residual of each Newton iteration's

@@ -35,8 +35,9 @@ struct ContactField
 /// above; h is the step just taken (s). The obstacles must be at the step's end
 /// time (Obstacle::moveTo). Parallel over particles. inStep: the step itself
 /// held the cloth off the obstacles and applied their friction (the implicit
-/// Euler (Newton) step, ObstacleBarrier.h): then only an approaching normal
-/// velocity is removed, and a particle is put back at the thickness only when
+/// Euler (Newton) step, ObstacleBarrier.h): then only what approaching normal
+/// velocity is left gets the restitution rule (no friction impulse), and a
+/// particle is put back at the thickness only when
 /// it is deeper than half of it (the step's penalty holds the others a few
 /// micrometres inside, where the next step starts from their balance).
 void resolveObstacleContacts(ClothState& state, const ObstacleSet& obstacles, const ContactParameters& contact,

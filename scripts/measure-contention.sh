@@ -7,7 +7,7 @@
 # otherwise idle machine; arguments go to clothsim.
 #
 #   bash scripts/measure-contention.sh
-#   bash scripts/measure-contention.sh --resolution 33 33 --spacing 0.03125 --duration 0.4
+#   bash scripts/measure-contention.sh --preset cotton --duration 1 --resolution 33 33 --spacing 0.03125
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${BUILD_DIR:-build}

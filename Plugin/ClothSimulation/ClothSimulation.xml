@@ -341,7 +341,7 @@
           damps the motion slightly (first order). Leapfrog (velocity Verlet) is second
           order and keeps the energy of an undamped cloth bounded; RK4 is fourth order at
           four force evaluations per step. The explicit methods share the CFL bound.
-          Implicit Euler (Newton) is backward Euler solved exactly: each step minimises
+          Implicit Euler (Newton) is backward Euler solved by Newton's method: each step minimises
           the step's incremental potential by Newton's method with a line search, each
           Newton iteration a multigrid-preconditioned CG solve, with obstacle contact
           inside the minimisation; it takes steps of Max Time Step on real fabrics (a
@@ -547,7 +547,7 @@
         <Documentation>
           Largest allowed time step, in s (at least MinTimeStep). Implicit Euler (Newton)
           takes it (one step per 0.04 s output frame by default), halved only for a step
-          that does not converge. The explicit methods are bounded by their stability
+          that fails to converge. The explicit methods are bounded by their stability
           (CFL) far below it on a real fabric; the semi-implicit step by Max Strain
           Change.
         </Documentation>
