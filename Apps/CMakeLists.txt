@@ -4,6 +4,7 @@ add_executable(clothsim clothsim.cxx)
 target_link_libraries(clothsim PRIVATE
   ClothSimulation::vtkClothSimulation
   ParaView::VTKExtensionsIOCore
+  VTK::nlohmannjson
   ClothCore)
 target_compile_options(clothsim PRIVATE -Wall -Wextra)
 # Find the plugin's module library next to the plugin when run from the build tree.

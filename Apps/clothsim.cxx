@@ -5,6 +5,7 @@
 #include "vtkClothSimulation.h"
 #include "vtkClothSimulationParameters.h"
 
+#include "CantileverScene.h"
 #include "CantileverTest.h"
 #include "KesLoopFit.h"
 #include "KesUnits.h"
@@ -22,6 +23,8 @@
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkXMLPVDWriter.h"
+#include "vtk_nlohmannjson.h"
+#include VTK_NLOHMANN_JSON(json.hpp)
 
 #include <algorithm>
 #include <chrono>
@@ -128,7 +131,8 @@ DC and the number of nodes (folds).
 
 cantilever scene (uses the weft bending k, --areal-density, --c0, the step
 options and --threads; writes no files):
-  --overhang M              free length of the strip, m (default 2 (B/W)^(1/3),
+  --overhang M              free length of the strip, m (default 2 (B/(W g))^(1/3)
+                            with W the areal density and g the gravity in use,
                             where the tip droops to about 41.5 degrees)
   --segments N              particle spacings along the overhang (default 24)
 
@@ -197,7 +201,7 @@ struct Options
   int threads = 0;
   bool outputGiven = false;
   std::string fitLoop; // --fit-loop: fit a KES loop instead of simulating
-  double overhang = 0.0; // cantilever: 0 = 2 (B/W)^(1/3)
+  double overhang = 0.0; // cantilever: 0 = 2 (B / (W g))^(1/3)
   int segments = 24;     // cantilever resolution
 };
 
@@ -496,18 +500,12 @@ std::string jsonNumber(double v)
   return s.str();
 }
 
+/// A JSON string literal, with every character JSON requires escaped (control
+/// characters in a path or a name included); bytes that are not UTF-8 are
+/// replaced rather than written out invalid.
 std::string jsonString(const std::string& text)
 {
-  std::string out = "\"";
-  for (char c : text)
-  {
-    if (c == '"' || c == '\\')
-    {
-      out += '\\';
-    }
-    out += c;
-  }
-  return out + "\"";
+  return nlohmann::json(text).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 struct ProgressReporter
@@ -592,9 +590,12 @@ int runCantilever(const Options& options, vtkClothSimulation* source, int thread
   cloth::CantileverParameters test;
   test.segments = options.segments;
   test.overhang = options.overhang;
-  if (test.overhang == 0.0 && model.bendingRigidityWeft > 0.0 && model.arealDensity > 0.0)
+  if (test.overhang == 0.0 && model.bendingRigidityWeft > 0.0 && model.arealDensity > 0.0 &&
+    cloth::norm(model.gravity) > 0.0)
   {
-    test.overhang = 2.0 * std::cbrt(model.bendingRigidityWeft / (model.arealDensity * 9.81));
+    // Twice the bending length (B / (W g))^(1/3) under the gravity in use, where
+    // the tip droops to about 41.5 degrees.
+    test.overhang = 2.0 * cloth::expectedBendingLength(model);
   }
   const auto start = std::chrono::steady_clock::now();
   cloth::CantileverResult r;
@@ -612,7 +613,7 @@ int runCantilever(const Options& options, vtkClothSimulation* source, int thread
             << ", \"segments\": " << test.segments << ", \"threads\": " << threads
             << ", \"steps\": " << r.steps << ", \"simulated_s\": " << jsonNumber(r.simulatedTime)
             << ", \"wall_s\": " << jsonNumber(wall)
-            << ", \"tip_angle_deg\": " << jsonNumber(r.tipAngle * 180.0 / M_PI)
+            << ", \"tip_angle_deg\": " << jsonNumber(r.tipAngle * 180.0 / cloth::Pi)
             << ", \"bending_length_m\": " << jsonNumber(r.bendingLength)
             << ", \"expected_bending_length_m\": " << jsonNumber(r.expectedBendingLength)
             << ", \"converged\": " << (r.converged ? "true" : "false") << "}" << std::endl;

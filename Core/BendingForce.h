@@ -10,8 +10,9 @@
 // gives the forces; on the end particles they lie in the bending plane,
 // perpendicular to the arm (the paper's (m x u) / sigma of eq. 19, with the arm
 // length for sigma), and the centre takes minus their sum, so a hinge exerts no
-// net force and no net torque. The hysteresis of sections 3.3 and 4.2 (branches
-// of f(x) = kx - d) is not part of this term yet.
+// net force and no net torque. This is the elastic part; the hysteresis of
+// sections 3.3 and 4.2 (the branches of f(x) = kx - d) is BendingHysteresis.h,
+// added to it by the force assembly.
 #pragma once
 
 #include "ArmPair.h"

@@ -77,7 +77,7 @@ CantileverResult runCantileverTest(
 
   // Check every twentieth of the first mode's period: settled when the shape no
   // longer moves and every free particle is in balance to 0.1 % of its weight.
-  const double checkInterval = 2.0 * M_PI / omega1 / 20.0;
+  const double checkInterval = 2.0 * cloth::Pi / omega1 / 20.0;
   double previousAngle = cantileverTipAngle(sim.state());
   while (sim.state().time < test.maxSimulatedTime)
   {

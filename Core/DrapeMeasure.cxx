@@ -1,6 +1,8 @@
 // Drape coefficient by rasterising the cloth's shadow; nodes from its outline.
 #include "DrapeMeasure.h"
 
+#include "Vec3.h" // Pi
+
 #include <algorithm>
 #include <cmath>
 
@@ -9,7 +11,6 @@ namespace cloth
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
 
 /// A coverage image of the x-y plane.
 struct Shadow

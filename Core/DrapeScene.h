@@ -1,5 +1,5 @@
-// The drape scenes (DESIGN.md section 3: "drape over a sphere, drape over a
-// table (the Cusick drape test)"). A free sheet lies flat in the x-y plane (z
+// The drape scenes: a drape over a sphere, over a round table, and the Cusick
+// drape test (README, "Contact" and the Scene property). A free sheet lies flat in the x-y plane (z
 // up), centred on the z axis, just above the obstacle the scene brings:
 //   SphereDrape: a ball of ObstacleRadius (default a quarter of the sheet's
 //                width) centred at the origin;

@@ -1,5 +1,6 @@
 // Kawabata Evaluation System (KES) units and their SI equivalents: the one place
-// where the conversion constants are written down (DESIGN.md section 3).
+// where the conversion constants are written down (README, "KES materials"; the
+// paper's 0.0097880 and 0.0019576 are derived below).
 //
 // KES reports bending rigidity B in gf cm^2/cm, bending hysteresis 2HB in
 // gf cm/cm, shear rigidity G in gf/cm/degree, shear hysteresis 2HG and 2HG5 in
@@ -16,16 +17,17 @@
 // numbers come from.
 #pragma once
 
+#include "Vec3.h" // Pi
+
 namespace cloth
 {
 namespace kes
 {
 
-constexpr double pi = 3.14159265358979323846;
 constexpr double standardGravity = 9.80665;           // m/s^2
 constexpr double gramForce = 1e-3 * standardGravity;  // N per gf
 constexpr double centimetre = 1e-2;                   // m per cm
-constexpr double degree = pi / 180.0;                 // rad per degree
+constexpr double degree = Pi / 180.0;                 // rad per degree
 
 constexpr double paperGramForce = 0.0097880;                 // N per gf, the paper's
 constexpr double paperBendingScale = paperGramForce;         // eq. 16: gf cm/cm -> N cm/cm

@@ -102,7 +102,7 @@ struct ModelParameters
   // Shear hysteresis width 2HG (KES, at 0.5 degrees), N/m; 0 is elastic.
   // Transition angle phit of its branches, rad (0.1 degree by default).
   double shearHysteresis = 0.0;
-  double shearHysteresisTransition = 0.1 * 3.14159265358979323846 / 180.0;
+  double shearHysteresisTransition = 0.1 * Pi / 180.0;
   // Mass-proportional viscous damping F = -alpha m v (Rayleigh alpha), 1/s. Not
   // part of the paper's model (whose damping is the stretch damping and the
   // hysteresis); used to relax virtual tests to their static shape. 0 = none.

@@ -2,8 +2,9 @@
 // the energies S (eq. 7, r > sigma) and R (eq. 6, r <= sigma), the Breen-style
 // steep wells, and their exact first and second derivatives in r.
 //
-// The paper's printed force (eq. 10) is garbled in the text extraction; DESIGN.md
-// says the energy wins, so the force here is dU/dr of eq. 6/7 as printed:
+// The paper's printed force (eq. 10) is garbled in the text extraction; the
+// energy is taken as the definition (README, "The model, as implemented"), so
+// the force here is dU/dr of eq. 6/7 as printed:
 //   S(r) = C0 ((r - s)/s)^5            dS/dr = 5 C0 (r - s)^4 / s^5
 //   R(r) = C0 ((s - r)/r)^5            dR/dr = -5 C0 (s/r^2) ((s - r)/r)^4
 // C0 is the energy scale of one segment in J; s (sigma) is the rest length in m.

@@ -8,6 +8,10 @@
 namespace cloth
 {
 
+/// pi, the one spelling of it in the project (the double nearest to it, as
+/// M_PI and vtkMath::Pi() give).
+constexpr double Pi = 3.14159265358979323846;
+
 struct Vec3
 {
   double x = 0.0;

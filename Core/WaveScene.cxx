@@ -24,7 +24,7 @@ ClothState makeWaveSheet(const SceneParameters& scene, const ModelParameters& mo
   validate(scene);
   validate(model);
   ClothState s = restingState(ClothGrid{ scene.nx, scene.ny, scene.spacing }, model.arealDensity);
-  const double k = 2.0 * M_PI / waveLength(scene);
+  const double k = 2.0 * cloth::Pi / waveLength(scene);
   const double a = waveAmplitude(scene);
   // March along the curve in small steps so that consecutive particles are one
   // rest spacing apart along the arc (the weft is not stretched by the wave;

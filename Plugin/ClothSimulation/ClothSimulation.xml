@@ -3,7 +3,7 @@
     <SourceProxy name="ClothSimulation" class="vtkClothSimulation" label="Cloth Simulation">
       <Documentation
         short_help="Particle cloth simulation (Breen/Kawabata particle model)."
-        long_help="Simulates a cloth with the particle model of 'Practical clothes modeling and simulation': particles at yarn crossings, stretch and compression wells (eq. 6, 7, 18) with stretch damping (section 4.1), bending (eq. 11-14, 19) and shearing (eq. 15, 17, 20) with their KES hysteresis loops (sections 3.3, 4.2), gravity, air resistance (eq. 21), explicit Euler with an adaptive (CFL) time step.">
+        long_help="Simulates a cloth with the particle model of 'Practical clothes modeling and simulation': particles at yarn crossings, stretch and compression wells (eq. 6, 7, 18) with stretch damping (section 4.1), bending (eq. 11-14, 19) and shearing (eq. 15, 17, 20) with their KES hysteresis loops (sections 3.3, 4.2), gravity, air resistance (eq. 21), contact with obstacles and with itself, stepped by implicit Euler solved with Newton's method (the default) or by the paper's explicit Euler, semi-implicit Euler, leapfrog or RK4.">
         A time-aware source: it advertises time steps 0, OutputInterval, ..., Duration.
         Playing forward advances the cached simulation incrementally; stepping back in
         time or changing any property restarts it from t = 0. SI units (m, kg, s, N, J),

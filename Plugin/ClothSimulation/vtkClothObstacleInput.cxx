@@ -11,6 +11,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkTriangleFilter.h"
 
 #include <limits>
 #include <stdexcept>
@@ -47,28 +48,24 @@ ObstacleMesh meshOf(vtkPolyData* poly, int connection)
     poly->GetPoint(p, x);
     mesh.vertices[static_cast<std::size_t>(p)] = Vec3{ x[0], x[1], x[2] };
   }
+  // VTK's triangulation: ear cutting for polygons (right for concave ones too,
+  // where a fan from the first point covers area outside the polygon), strips
+  // split with their winding kept. Its output keeps the input's points, so a
+  // moving mesh's points still pair up by index.
+  vtkNew<vtkTriangleFilter> triangulate;
+  triangulate->SetInputData(poly);
+  triangulate->PassVertsOff();
+  triangulate->PassLinesOff();
+  triangulate->Update();
   vtkNew<vtkIdList> ids;
-  auto polysIterator = vtk::TakeSmartPointer(poly->GetPolys()->NewIterator());
-  for (polysIterator->GoToFirstCell(); !polysIterator->IsDoneWithTraversal(); polysIterator->GoToNextCell())
+  auto cells = vtk::TakeSmartPointer(triangulate->GetOutput()->GetPolys()->NewIterator());
+  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
   {
-    polysIterator->GetCurrentCell(ids);
-    // A fan: exact for the convex polygons sources and meshes are made of.
-    for (vtkIdType k = 1; k + 1 < ids->GetNumberOfIds(); ++k)
+    cells->GetCurrentCell(ids);
+    if (ids->GetNumberOfIds() == 3)
     {
-      mesh.triangles.push_back({ static_cast<int>(ids->GetId(0)), static_cast<int>(ids->GetId(k)),
-        static_cast<int>(ids->GetId(k + 1)) });
-    }
-  }
-  auto stripsIterator = vtk::TakeSmartPointer(poly->GetStrips()->NewIterator());
-  for (stripsIterator->GoToFirstCell(); !stripsIterator->IsDoneWithTraversal(); stripsIterator->GoToNextCell())
-  {
-    stripsIterator->GetCurrentCell(ids);
-    for (vtkIdType k = 0; k + 2 < ids->GetNumberOfIds(); ++k)
-    {
-      // Every other triangle of a strip is wound the other way.
-      const int a = static_cast<int>(ids->GetId(k)), b = static_cast<int>(ids->GetId(k + 1)),
-                c = static_cast<int>(ids->GetId(k + 2));
-      mesh.triangles.push_back(k % 2 == 0 ? std::array<int, 3>{ a, b, c } : std::array<int, 3>{ b, a, c });
+      mesh.triangles.push_back(
+        { static_cast<int>(ids->GetId(0)), static_cast<int>(ids->GetId(1)), static_cast<int>(ids->GetId(2)) });
     }
   }
   return mesh;

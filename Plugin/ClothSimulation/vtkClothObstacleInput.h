@@ -1,6 +1,6 @@
 // The Obstacles input of vtkClothSimulation as triangle meshes for ClothCore
-// (Core/TriangleMeshObstacle.h): polygons fanned and strips split into
-// triangles, composite data read leaf by leaf. Not wrapped: it speaks in Core
+// (Core/TriangleMeshObstacle.h): polygons and strips triangulated by VTK's
+// vtkTriangleFilter, composite data read leaf by leaf. Not wrapped: it speaks in Core
 // types.
 #ifndef vtkClothObstacleInput_h
 #define vtkClothObstacleInput_h

@@ -204,7 +204,7 @@ void fillOutput(const cloth::ClothState& s, const cloth::ForceField& f, const cl
   {
     // Peirce's reading of the droop; meaningful once the strip is at rest.
     const double angle = cloth::cantileverTipAngle(s);
-    addScalar(fd, "TipAngle", angle * 180.0 / vtkMath::Pi());
+    addScalar(fd, "TipAngle", angle * 180.0 / cloth::Pi);
     addScalar(fd, "BendingLength", cloth::peirceBendingLength((s.grid.nx - 2) * s.grid.spacing, angle));
     addScalar(fd, "ExpectedBendingLength", cloth::expectedBendingLength(model));
   }

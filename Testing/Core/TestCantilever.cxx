@@ -23,10 +23,10 @@ struct Fabric
 TEST(Cantilever, PeirceRelation)
 {
   // c = l (cos(theta/2) / (8 tan theta))^(1/3); at 30 degrees 0.593569 l.
-  EXPECT_NEAR(peirceBendingLength(2.0, 30.0 * M_PI / 180.0), 2.0 * 0.5935694, 1e-6);
+  EXPECT_NEAR(peirceBendingLength(2.0, 30.0 * cloth::Pi / 180.0), 2.0 * 0.5935694, 1e-6);
   // ASTM D1388 reads c = l / 2 where the tip reaches 41.5 degrees: Peirce's
   // relation gives 0.509 l there, the standard's rounding.
-  EXPECT_NEAR(peirceBendingLength(1.0, 41.5 * M_PI / 180.0), 0.5, 0.01);
+  EXPECT_NEAR(peirceBendingLength(1.0, 41.5 * cloth::Pi / 180.0), 0.5, 0.01);
 }
 
 TEST(Cantilever, BendingLengthFollowsRigidityOverWeight)
@@ -51,7 +51,7 @@ TEST(Cantilever, BendingLengthFollowsRigidityOverWeight)
       EXPECT_LT(error, 0.10) << fabric.name << ", " << segments << " segments: c = "
                              << r.bendingLength << " m, expected " << expected << " m";
       EXPECT_LT(error, previousError) << "refining the grid must bring c closer";
-      EXPECT_NEAR(r.tipAngle * 180.0 / M_PI, 41.5, 6.0);
+      EXPECT_NEAR(r.tipAngle * 180.0 / cloth::Pi, 41.5, 6.0);
       previousError = error;
     }
   }

@@ -19,7 +19,6 @@ using namespace cloth;
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
 
 SceneParameters cusickScene(int n)
 {

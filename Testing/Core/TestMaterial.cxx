@@ -24,7 +24,7 @@ TEST(KesUnits, ConversionsToSI)
 {
   EXPECT_NEAR(kes::bendingRigidity(1.0), 9.80665e-5, 1e-17);  // gf cm^2/cm -> N m
   EXPECT_NEAR(kes::bendingMoment(1.0), 9.80665e-3, 1e-15);    // gf cm/cm -> N
-  EXPECT_NEAR(kes::shearRigidity(1.0), 0.980665 * 180.0 / M_PI, 1e-12); // -> N/m/rad
+  EXPECT_NEAR(kes::shearRigidity(1.0), 0.980665 * 180.0 / cloth::Pi, 1e-12); // -> N/m/rad
   EXPECT_NEAR(kes::forcePerLength(1.0), 0.980665, 1e-15);     // gf/cm -> N/m
   EXPECT_NEAR(kes::arealWeight(1.0), 0.01, 1e-15);            // mg/cm^2 -> kg/m^2
   EXPECT_NEAR(kes::curvature(2.5), 250.0, 1e-12);             // the KES bending test's 2.5/cm

@@ -20,7 +20,6 @@ using namespace cloth;
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
 constexpr double Infinity = std::numeric_limits<double>::infinity();
 
 /// Unsigned distance to the nearest of the triangles, trying each one alone.

@@ -19,7 +19,6 @@ using namespace cloth;
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
 
 /// The smallest distance between two particles that are not grid neighbours
 /// (SelfCollision.h), by trying every pair.

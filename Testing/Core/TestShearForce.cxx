@@ -39,7 +39,7 @@ TEST(ShearForce, QuadrantAngleAndEnergy)
 {
   for (double degrees : { -8.0, -1.0, 0.5, 8.0, 30.0 })
   {
-    const double phi = degrees * M_PI / 180.0;
+    const double phi = degrees * cloth::Pi / 180.0;
     const Vec3 c{ 0, 0, 0 }, east{ Sigma, 0, 0 }, north{ Sigma * std::sin(phi), 0, Sigma * std::cos(phi) };
     const QuadrantResponse q = quadrantResponse(east, c, north, G, Sigma);
     EXPECT_NEAR(q.angle, phi, 1e-12) << degrees << " degrees";
@@ -67,7 +67,7 @@ TEST(ShearForce, QuadrantForcesAreTheGradientOfItsEnergy)
 
 TEST(ShearForce, UniformlyShearedWeave)
 {
-  const double phi = 8.0 * M_PI / 180.0; // the KES shear test's largest angle
+  const double phi = 8.0 * cloth::Pi / 180.0; // the KES shear test's largest angle
   const int nx = 7, ny = 6;
   ClothState s = shearedSheet(nx, ny, phi);
   ModelParameters model = fixtures::internalOnly(100.0);

@@ -29,7 +29,7 @@ double relativeDeviation(double halfWidth, double time)
   model.bendingHysteresisWeft = model.bendingHysteresisWarp = kes::bendingMoment(2.0 * halfWidth);
   // Critically damp the wave's own bending mode so that the test settles fast;
   // the equilibrium does not depend on it.
-  const double k = 2.0 * M_PI / waveLength(scene);
+  const double k = 2.0 * cloth::Pi / waveLength(scene);
   model.viscousDamping = 2.0 * k * k * std::sqrt(model.bendingRigidityWeft / model.arealDensity);
   Simulation sim(scene, model, StepControl{});
   const double initial = flatnessDeviation(sim.state());

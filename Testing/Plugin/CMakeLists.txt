@@ -18,7 +18,8 @@ target_link_libraries(TestClothSimulationImage PRIVATE
   VTK::TestingRendering)
 vtk_module_autoinit(TARGETS TestClothSimulationImage
   MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
-# Floating-point exceptions are off: Mesa's GL trips them (DESIGN.md section 4).
+# Floating-point exceptions are off: Mesa's GL trips them (measured with Debian
+# bookworm's Mesa under Xvfb).
 target_compile_definitions(TestClothSimulationImage PRIVATE DISABLE_FLOATING_POINT_EXCEPTIONS)
 add_test(NAME Plugin.ClothSimulationImage
   COMMAND TestClothSimulationImage

@@ -2,8 +2,12 @@
 // dropped on a sphere mesh drapes over it at the thickness; a rising plate
 // upstream (a time-aware source) is followed and lifts the cloth; every bad
 // obstacle (empty, not a surface, lines only, degenerate, swallowing the cloth)
-// gives a clear message and keeps the last good state.
+// gives a clear message and keeps the last good state; a concave polygon is
+// triangulated inside its outline.
+#include "vtkClothObstacleInput.h"
 #include "vtkClothSimulation.h"
+
+#include "Vec3.h" // cloth::Pi
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
@@ -28,7 +32,6 @@ using namespace pipeline_test;
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
 
 /// A closed latitude-longitude sphere mesh (quads and pole triangles).
 vtkSmartPointer<vtkPolyData> sphereMesh(double cx, double cy, double cz, double radius, int n)
@@ -39,10 +42,10 @@ vtkSmartPointer<vtkPolyData> sphereMesh(double cx, double cy, double cz, double 
   points->InsertNextPoint(cx, cy, cz + radius); // north pole, 0
   for (int i = 1; i < n; ++i)
   {
-    const double theta = Pi * i / n;
+    const double theta = cloth::Pi * i / n;
     for (int j = 0; j < 2 * n; ++j)
     {
-      const double phi = Pi * j / n;
+      const double phi = cloth::Pi * j / n;
       points->InsertNextPoint(cx + radius * std::sin(theta) * std::cos(phi),
         cy + radius * std::sin(theta) * std::sin(phi), cz + radius * std::cos(theta));
     }
@@ -248,10 +251,42 @@ void testBadObstacles()
   source->UpdateTimeStep(0.2);
   CHECK(source->GetCachedTime() == 0.2, "a good obstacle runs again");
 }
+void testConcavePolygonIsTriangulatedInside()
+{
+  // An L-shaped hexagon of area 3 listed from (2, 1), a point that does not see
+  // the whole outline: a fan from it would cover the notch x > 1, y > 1.
+  vtkNew<vtkPolyData> l;
+  vtkNew<vtkPoints> points;
+  const double outline[6][2] = { { 2, 1 }, { 1, 1 }, { 1, 2 }, { 0, 2 }, { 0, 0 }, { 2, 0 } };
+  for (const auto& p : outline)
+  {
+    points->InsertNextPoint(p[0], p[1], 0.0);
+  }
+  vtkNew<vtkCellArray> cells;
+  const vtkIdType polygon[6] = { 0, 1, 2, 3, 4, 5 };
+  cells->InsertNextCell(6, polygon);
+  l->SetPoints(points);
+  l->SetPolys(cells);
+  int empty = 0;
+  const std::vector<cloth::ObstacleMesh> meshes = cloth::obstacleMeshes(l, 0, empty);
+  CHECK(meshes.size() == 1 && meshes[0].triangles.size() == 4, "one mesh of four triangles");
+  double area = 0.0;
+  for (const auto& t : meshes.empty() ? std::vector<std::array<int, 3>>{} : meshes[0].triangles)
+  {
+    const cloth::Vec3 a = meshes[0].vertices[t[0]], b = meshes[0].vertices[t[1]], c = meshes[0].vertices[t[2]];
+    const double signedArea = 0.5 * ((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y));
+    CHECK(signedArea > 0.0, "every triangle keeps the polygon's (counter-clockwise) winding");
+    area += signedArea;
+    const double cx = (a.x + b.x + c.x) / 3.0, cy = (a.y + b.y + c.y) / 3.0;
+    CHECK(!(cx > 1.0 && cy > 1.0), "no triangle in the notch (centroid " << cx << ", " << cy << ")");
+  }
+  CHECK(std::abs(area - 3.0) < 1e-12, "the triangles cover the polygon's area 3, got " << area);
+}
 } // namespace
 
 int TestClothObstaclePipeline(int, char*[])
 {
+  testConcavePolygonIsTriangulatedInside();
   testDrapeOverSphereMesh();
   testMovingObstacleIsFollowed();
   testBadObstacles();

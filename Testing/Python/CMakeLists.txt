@@ -30,6 +30,12 @@ add_test(NAME Apps.ClothsimJson
   COMMAND clothsim --resolution 17 17 --spacing 0.0625 --duration 0.1 --no-output --threads 2 --quiet)
 set_tests_properties(Apps.ClothsimJson PROPERTIES PASS_REGULAR_EXPRESSION
   "\"particles\": 289, \"threads\": 2, \"integrator\": \"Implicit Euler \\(Newton\\)\", \"steps\": [1-9][0-9]*, .*\"newton_iterations\": [1-9][0-9]*, .*\"simulated_s\": 0.1, \"wall_s\": [0-9.e-]+, \"particle_steps_per_s\": [0-9.e+]+, .*\"max_strain\": [0-9.e-]+, .*\"min_z\": -?[0-9.e-]+")
+# Its JSON stays valid JSON whatever the output path holds: a tab is written \t.
+add_test(NAME Apps.ClothsimJsonEscapes
+  COMMAND clothsim --resolution 5 5 --duration 0.04 --threads 1 --quiet
+    --output "${CMAKE_BINARY_DIR}/Testing/Temporary/clothsim-escape/tab\there \"quoted\".pvd")
+set_tests_properties(Apps.ClothsimJsonEscapes PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"output\": \"[^\"\t]*tab\\\\there \\\\\"quoted\\\\\"\\.pvd\"}")
 add_test(NAME Apps.ClothsimRejectsBadOption COMMAND clothsim --resolution 65 x)
 set_tests_properties(Apps.ClothsimRejectsBadOption PROPERTIES PASS_REGULAR_EXPRESSION
   "--resolution expects an integer, got 'x'")
@@ -76,6 +82,13 @@ add_test(NAME Apps.ClothsimCantilever
   COMMAND clothsim --scene cantilever --k-bending 0.20394 0.20394 --threads 1)
 set_tests_properties(Apps.ClothsimCantilever PROPERTIES PASS_REGULAR_EXPRESSION
   "\"bending_length_m\": 0\\.0(19[5-9]|2[0-2][0-9]|23[0-9])[0-9]*, \"expected_bending_length_m\": 0\\.0216[0-9]*, \"converged\": true")
+# The default overhang follows the gravity in use: under g = 3 m/s^2 the strip is
+# 2 (B/(W g))^(1/3) = 6.44 cm long and droops to the standard's ~41.5 degrees
+# (43.9 at 24 segments) again; an overhang sized for 9.81 would droop far less.
+add_test(NAME Apps.ClothsimCantileverOverhangFollowsGravity
+  COMMAND clothsim --scene cantilever --k-bending 0.20394 0.20394 --gravity 0 0 -3 --threads 1)
+set_tests_properties(Apps.ClothsimCantileverOverhangFollowsGravity PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"overhang_m\": 0\\.0643[0-9]*.*\"tip_angle_deg\": 4[0-6]\\.[0-9]*.*\"expected_bending_length_m\": 0\\.0321[0-9]*")
 add_test(NAME Apps.ClothsimCantileverNeedsRigidity COMMAND clothsim --scene cantilever)
 set_tests_properties(Apps.ClothsimCantileverNeedsRigidity PROPERTIES PASS_REGULAR_EXPRESSION
   "kBending \\(weft\\) must be > 0")
