@@ -60,18 +60,20 @@ double parseCell(const std::string& cell, const std::string& where, const char* 
   return value;
 }
 
-} // namespace
-
-KesLoopFit fitKesLoop(const std::string& path)
+/// What the header says: bending or shear, the columns' names and their
+/// factors to SI.
+struct LoopHeader
 {
-  std::ifstream in(path);
-  if (!in)
-  {
-    throw std::invalid_argument(path + ": cannot open the KES loop file");
-  }
+  bool bending = true;
+  std::string xName, yName;
+  double xScale = 1.0, yScale = 1.0;
+};
+
+/// Reads up to the first line that is not blank or a comment and checks it
+/// is a loop header; `number` counts the lines read.
+LoopHeader readHeader(std::istream& in, const std::string& path, int& number)
+{
   std::string line;
-  int number = 0;
-  // Header.
   std::vector<std::string> header;
   while (std::getline(in, line))
   {
@@ -94,17 +96,19 @@ KesLoopFit fitKesLoop(const std::string& path)
   }
   const auto [xName, xUnit] = nameAndUnit(header[0]);
   const auto [yName, yUnit] = nameAndUnit(header[1]);
-  KesLoopFit fit;
+  LoopHeader h;
+  h.xName = xName;
+  h.yName = yName;
   std::map<std::string, double> xUnits, yUnits;
   if (xName == "curvature" && yName == "moment")
   {
-    fit.bending = true;
+    h.bending = true;
     xUnits = { { "1/cm", kes::curvature(1.0) }, { "1/m", 1.0 } };
     yUnits = { { "gf*cm/cm", kes::bendingMoment(1.0) }, { "N", 1.0 } };
   }
   else if (xName == "angle" && yName == "force")
   {
-    fit.bending = false;
+    h.bending = false;
     xUnits = { { "deg", kes::degree }, { "rad", 1.0 } };
     yUnits = { { "gf/cm", kes::forcePerLength(1.0) }, { "N/m", 1.0 } };
   }
@@ -118,9 +122,36 @@ KesLoopFit fitKesLoop(const std::string& path)
     throw std::invalid_argument(where0 + "unknown unit '" + (xUnits.count(xUnit) ? yUnit : xUnit) + "' for " +
       (xUnits.count(xUnit) ? yName : xName));
   }
-  const double xScale = xUnits[xUnit], yScale = yUnits[yUnit];
+  h.xScale = xUnits[xUnit];
+  h.yScale = yUnits[yUnit];
+  return h;
+}
 
+/// The loop's rows in SI: deformation x, response y, branch +1 (loading) or
+/// -1 (unloading).
+struct LoopRows
+{
   std::vector<double> xs, ys, branches;
+};
+
+int parseBranch(const std::string& cell, const std::string& where)
+{
+  if (cell == "loading")
+  {
+    return 1;
+  }
+  if (cell == "unloading")
+  {
+    return -1;
+  }
+  throw std::invalid_argument(where + "branch must be 'loading' or 'unloading', got '" + cell + "'");
+}
+
+/// Reads the rows after the header, checking each sweep is monotone.
+LoopRows readRows(std::istream& in, const std::string& path, int& number, const LoopHeader& h)
+{
+  LoopRows rows;
+  std::string line;
   double lastX = 0.0;
   int lastBranch = 0;
   while (std::getline(in, line))
@@ -137,56 +168,66 @@ KesLoopFit fitKesLoop(const std::string& path)
     {
       throw std::invalid_argument(where + "expected 3 columns, got " + std::to_string(cells.size()));
     }
-    const double x = parseCell(cells[0], where, xName.c_str()) * xScale;
-    const double y = parseCell(cells[1], where, yName.c_str()) * yScale;
-    int branch = 0;
-    if (cells[2] == "loading")
-    {
-      branch = 1;
-    }
-    else if (cells[2] == "unloading")
-    {
-      branch = -1;
-    }
-    else
-    {
-      throw std::invalid_argument(where + "branch must be 'loading' or 'unloading', got '" + cells[2] + "'");
-    }
+    const double x = parseCell(cells[0], where, h.xName.c_str()) * h.xScale;
+    const double y = parseCell(cells[1], where, h.yName.c_str()) * h.yScale;
+    const int branch = parseBranch(cells[2], where);
     // Within a sweep, x must move in the branch's direction.
     if (branch == lastBranch && (x - lastX) * branch <= 0.0)
     {
       throw std::invalid_argument(where + "not monotone: a" + (branch > 0 ? " loading" : "n unloading") +
-        " row must " + (branch > 0 ? "increase" : "decrease") + " the " + xName);
+        " row must " + (branch > 0 ? "increase" : "decrease") + " the " + h.xName);
     }
-    xs.push_back(x);
-    ys.push_back(y);
-    branches.push_back(branch);
+    rows.xs.push_back(x);
+    rows.ys.push_back(y);
+    rows.branches.push_back(branch);
     lastX = x;
     lastBranch = branch;
   }
-  const bool bothBranches = std::count(branches.begin(), branches.end(), 1.0) > 0 &&
-    std::count(branches.begin(), branches.end(), -1.0) > 0;
-  if (xs.size() < 3 || !bothBranches)
+  const bool bothBranches = std::count(rows.branches.begin(), rows.branches.end(), 1.0) > 0 &&
+    std::count(rows.branches.begin(), rows.branches.end(), -1.0) > 0;
+  if (rows.xs.size() < 3 || !bothBranches)
   {
     throw std::invalid_argument(path + ": a loop needs at least 3 points with both loading and unloading rows");
   }
+  return rows;
+}
 
-  // y = slope x + half s: least squares in (slope, half).
-  Eigen::MatrixXd a(xs.size(), 2);
-  Eigen::VectorXd b(xs.size());
-  for (std::size_t k = 0; k < xs.size(); ++k)
+/// y = slope x + half s by least squares in (slope, half): the rigidity, the
+/// loop width 2 half and the residuals go into fit.
+void fitTwoLines(const LoopRows& rows, KesLoopFit& fit)
+{
+  const std::size_t n = rows.xs.size();
+  Eigen::MatrixXd a(n, 2);
+  Eigen::VectorXd b(n);
+  for (std::size_t k = 0; k < n; ++k)
   {
-    a(static_cast<Eigen::Index>(k), 0) = xs[k];
-    a(static_cast<Eigen::Index>(k), 1) = branches[k];
-    b(static_cast<Eigen::Index>(k)) = ys[k];
+    a(static_cast<Eigen::Index>(k), 0) = rows.xs[k];
+    a(static_cast<Eigen::Index>(k), 1) = rows.branches[k];
+    b(static_cast<Eigen::Index>(k)) = rows.ys[k];
   }
   const Eigen::Vector2d solution = a.colPivHouseholderQr().solve(b);
   const Eigen::VectorXd residual = a * solution - b;
   fit.rigidity = solution(0);
   fit.width = 2.0 * solution(1);
-  fit.rmsError = std::sqrt(residual.squaredNorm() / static_cast<double>(xs.size()));
+  fit.rmsError = std::sqrt(residual.squaredNorm() / static_cast<double>(n));
   fit.maxError = residual.cwiseAbs().maxCoeff();
-  fit.points = static_cast<int>(xs.size());
+  fit.points = static_cast<int>(n);
+}
+
+} // namespace
+
+KesLoopFit fitKesLoop(const std::string& path)
+{
+  std::ifstream in(path);
+  if (!in)
+  {
+    throw std::invalid_argument(path + ": cannot open the KES loop file");
+  }
+  int number = 0; // lines read, for the messages
+  const LoopHeader header = readHeader(in, path, number);
+  KesLoopFit fit;
+  fit.bending = header.bending;
+  fitTwoLines(readRows(in, path, number, header), fit);
   return fit;
 }
 

@@ -24,6 +24,82 @@ struct Quantity
   bool required;
 };
 
+/// The numeric keys of a material file, each writing into m.
+std::map<std::string, Quantity> numericKeys(Material& m)
+{
+  const std::map<std::string, double> bending = { { "gf*cm^2/cm", kes::bendingRigidity(1.0) }, { "N*m", 1.0 } };
+  const std::map<std::string, double> moment = { { "gf*cm/cm", kes::bendingMoment(1.0) }, { "N", 1.0 } };
+  const std::map<std::string, double> shear = { { "gf/cm/deg", kes::shearRigidity(1.0) }, { "N/m/rad", 1.0 } };
+  const std::map<std::string, double> force = { { "gf/cm", kes::forcePerLength(1.0) }, { "N/m", 1.0 } };
+  return {
+    { "W", { &m.arealDensity, { { "mg/cm^2", kes::arealWeight(1.0) }, { "g/m^2", 1e-3 }, { "kg/m^2", 1.0 } }, true } },
+    { "B_warp", { &m.bendingRigidityWarp, bending, true } },
+    { "B_weft", { &m.bendingRigidityWeft, bending, true } },
+    { "2HB_warp", { &m.bendingHysteresisWarp, moment, false } },
+    { "2HB_weft", { &m.bendingHysteresisWeft, moment, false } },
+    { "G_warp", { &m.shearRigidityWarp, shear, true } },
+    { "G_weft", { &m.shearRigidityWeft, shear, true } },
+    { "2HG", { &m.shearHysteresis, force, false } },
+    { "2HG5", { &m.shearHysteresis5, force, false } },
+    { "C0", { &m.c0, { { "J", 1.0 } }, false } },
+  };
+}
+
+/// "amount unit" of key in SI, or throws naming the line (where).
+double quantityInSI(const std::string& where, const std::string& key, const std::string& value, const Quantity& q)
+{
+  std::istringstream parts(value);
+  double amount = 0.0;
+  std::string unit, extra;
+  if (!(parts >> amount) || !(parts >> unit) || (parts >> extra))
+  {
+    throw std::invalid_argument(where + key + " needs one number and one unit, got '" + value + "'");
+  }
+  const auto factor = q.units.find(unit);
+  if (factor == q.units.end())
+  {
+    std::string accepted;
+    for (const auto& u : q.units)
+    {
+      accepted += (accepted.empty() ? "" : ", ") + u.first;
+    }
+    throw std::invalid_argument(where + "unit '" + unit + "' is not a unit of " + key + " (use " + accepted + ")");
+  }
+  if (!std::isfinite(amount) || amount < 0.0)
+  {
+    throw std::invalid_argument(where + key + " must be a finite number >= 0, got '" + value + "'");
+  }
+  return amount * factor->second;
+}
+
+/// Throws for an empty file, a missing required key or a zero weight.
+void requireComplete(const std::string& path, std::map<std::string, int>& seen,
+  const std::map<std::string, Quantity>& quantities, const Material& m)
+{
+  if (seen.empty())
+  {
+    throw std::invalid_argument(path + ": the material file is empty");
+  }
+  for (const char* key : { "name", "source" })
+  {
+    if (!seen.count(key))
+    {
+      throw std::invalid_argument(path + ": missing key '" + key + "'");
+    }
+  }
+  for (const auto& [key, q] : quantities)
+  {
+    if (q.required && !seen.count(key))
+    {
+      throw std::invalid_argument(path + ": missing key '" + key + "'");
+    }
+  }
+  if (!(m.arealDensity > 0.0))
+  {
+    throw std::invalid_argument(path + ":" + std::to_string(seen["W"]) + ": W must be > 0");
+  }
+}
+
 } // namespace
 
 Material readMaterialFile(const std::string& path)
@@ -39,23 +115,8 @@ Material readMaterialFile(const std::string& path)
 Material parseMaterial(std::istream& in, const std::string& path)
 {
   Material m;
-  const std::map<std::string, double> bending = { { "gf*cm^2/cm", kes::bendingRigidity(1.0) }, { "N*m", 1.0 } };
-  const std::map<std::string, double> moment = { { "gf*cm/cm", kes::bendingMoment(1.0) }, { "N", 1.0 } };
-  const std::map<std::string, double> shear = { { "gf/cm/deg", kes::shearRigidity(1.0) }, { "N/m/rad", 1.0 } };
-  const std::map<std::string, double> force = { { "gf/cm", kes::forcePerLength(1.0) }, { "N/m", 1.0 } };
-  std::map<std::string, Quantity> quantities = {
-    { "W", { &m.arealDensity, { { "mg/cm^2", kes::arealWeight(1.0) }, { "g/m^2", 1e-3 }, { "kg/m^2", 1.0 } }, true } },
-    { "B_warp", { &m.bendingRigidityWarp, bending, true } },
-    { "B_weft", { &m.bendingRigidityWeft, bending, true } },
-    { "2HB_warp", { &m.bendingHysteresisWarp, moment, false } },
-    { "2HB_weft", { &m.bendingHysteresisWeft, moment, false } },
-    { "G_warp", { &m.shearRigidityWarp, shear, true } },
-    { "G_weft", { &m.shearRigidityWeft, shear, true } },
-    { "2HG", { &m.shearHysteresis, force, false } },
-    { "2HG5", { &m.shearHysteresis5, force, false } },
-    { "C0", { &m.c0, { { "J", 1.0 } }, false } },
-  };
-  std::map<std::string, int> seen;
+  std::map<std::string, Quantity> quantities = numericKeys(m);
+  std::map<std::string, int> seen; // key -> line it was given on
 
   std::string line;
   int number = 0;
@@ -94,51 +155,9 @@ Material parseMaterial(std::istream& in, const std::string& path)
     {
       throw std::invalid_argument(where + "unknown key '" + key + "'");
     }
-    std::istringstream parts(value);
-    double amount = 0.0;
-    std::string unit, extra;
-    if (!(parts >> amount) || !(parts >> unit) || (parts >> extra))
-    {
-      throw std::invalid_argument(where + key + " needs one number and one unit, got '" + value + "'");
-    }
-    const auto factor = q->second.units.find(unit);
-    if (factor == q->second.units.end())
-    {
-      std::string accepted;
-      for (const auto& u : q->second.units)
-      {
-        accepted += (accepted.empty() ? "" : ", ") + u.first;
-      }
-      throw std::invalid_argument(where + "unit '" + unit + "' is not a unit of " + key + " (use " + accepted + ")");
-    }
-    if (!std::isfinite(amount) || amount < 0.0)
-    {
-      throw std::invalid_argument(where + key + " must be a finite number >= 0, got '" + value + "'");
-    }
-    *q->second.target = amount * factor->second;
+    *q->second.target = quantityInSI(where, key, value, q->second);
   }
-  if (seen.empty())
-  {
-    throw std::invalid_argument(path + ": the material file is empty");
-  }
-  for (const char* key : { "name", "source" })
-  {
-    if (!seen.count(key))
-    {
-      throw std::invalid_argument(path + ": missing key '" + key + "'");
-    }
-  }
-  for (const auto& [key, q] : quantities)
-  {
-    if (q.required && !seen.count(key))
-    {
-      throw std::invalid_argument(path + ": missing key '" + key + "'");
-    }
-  }
-  if (!(m.arealDensity > 0.0))
-  {
-    throw std::invalid_argument(path + ":" + std::to_string(seen["W"]) + ": W must be > 0");
-  }
+  requireComplete(path, seen, quantities, m);
   return m;
 }
 
