@@ -117,6 +117,17 @@ double entry(const Eigen::VectorXd& v, const PaddedGrid& g, const ClothState& s,
 }
 
 /// The dense 3n x 3n matrix (particle order) of a stencil matrix.
+/// dE/dx of particle p along axis by central differences of step delta (m).
+double centralDifference(IncrementalPotential& potential, const ClothState& x, std::size_t p, int axis, double delta)
+{
+  ClothState moved = x;
+  (*coordinate(moved, axis))[p] += delta;
+  const double up = potential.evaluate(moved, nullptr);
+  (*coordinate(moved, axis))[p] -= 2.0 * delta;
+  const double down = potential.evaluate(moved, nullptr);
+  return (up - down) / (2.0 * delta);
+}
+
 Eigen::MatrixXd dense(const BlockStencilMatrix& a)
 {
   const PaddedGrid& g = a.grid();
@@ -172,12 +183,7 @@ TEST(IncrementalPotential, GradientIsTheDerivativeOfTheEnergyOnRandomConfigurati
     {
       for (int a = 0; a < 3; ++a)
       {
-        ClothState moved = x;
-        (*coordinate(moved, a))[p] += delta;
-        const double up = potential.evaluate(moved, nullptr);
-        (*coordinate(moved, a))[p] -= 2.0 * delta;
-        const double down = potential.evaluate(moved, nullptr);
-        const double numeric = x.pinned[p] ? 0.0 : (up - down) / (2.0 * delta);
+        const double numeric = x.pinned[p] ? 0.0 : centralDifference(potential, x, p, a, delta);
         ASSERT_NEAR(entry(gradient, potential.grid(), x, p, a), numeric, 1e-6 * scale)
           << "seed " << seed << ", particle " << p << ", axis " << a;
       }
@@ -353,13 +359,9 @@ TEST(IncrementalPotential, ObstacleRepulsionIsTheGradientOfRAndAMoveThroughASurf
   const double delta = 1e-9;
   for (int a = 0; a < 3; ++a)
   {
-    ClothState moved = s;
-    (*coordinate(moved, a))[centre] += delta;
-    const double up = potential.evaluate(moved, nullptr);
-    (*coordinate(moved, a))[centre] -= 2.0 * delta;
-    const double down = potential.evaluate(moved, nullptr);
+    const double numeric = centralDifference(potential, s, centre, a, delta);
     potential.evaluate(s, &gradient);
-    EXPECT_NEAR(entry(gradient, potential.grid(), s, centre, a), (up - down) / (2.0 * delta),
+    EXPECT_NEAR(entry(gradient, potential.grid(), s, centre, a), numeric,
       1e-6 * std::abs(entry(gradient, potential.grid(), s, centre, 2)));
   }
   // Into the ball: not in the domain. Straight through a thin open plate (a
@@ -545,12 +547,10 @@ TEST(ImplicitEulerNewton, HangingCottonMatchesAFineReferenceWithin5mm)
     reference.advanceTo(0.04 * frame);
     strainMax = std::max(strainMax, coarse.summary().strainMax);
   }
-  double largest = 0.0;
   const ClothState& a = coarse.state();
-  const ClothState& b = reference.state();
+  const double largest = fixtures::largestDistance(a, reference.state());
   for (std::size_t p = 0; p < a.size(); ++p)
   {
-    largest = std::max(largest, std::hypot(a.x[p] - b.x[p], a.y[p] - b.y[p], a.z[p] - b.z[p]));
     if (start.pinned[p])
     {
       EXPECT_EQ(a.x[p], start.x[p]);

@@ -166,12 +166,10 @@ TEST(Integrators, SemiImplicitRunsStiffCottonWithSteps20TimesTheExplicitLimit)
     << explicitSim.state().stepCount << " explicit steps, " << implicitSim.state().stepCount << " semi-implicit";
 
   // The same drape: every particle within 2 % of the cloth's 1 m size.
-  double largest = 0.0;
-  const ClothState& a = explicitSim.state();
   const ClothState& b = implicitSim.state();
-  for (std::size_t p = 0; p < a.size(); ++p)
+  const double largest = fixtures::largestDistance(explicitSim.state(), b);
+  for (std::size_t p = 0; p < b.size(); ++p)
   {
-    largest = std::max(largest, std::hypot(a.x[p] - b.x[p], a.y[p] - b.y[p], a.z[p] - b.z[p]));
     if (b.pinned[p])
     {
       EXPECT_EQ(b.x[p], x0[p]);

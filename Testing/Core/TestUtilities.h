@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -84,6 +85,17 @@ inline SceneParameters hanging(int n)
   scene.nx = scene.ny = n;
   scene.spacing = 1.0 / (n - 1);
   return scene;
+}
+
+/// The largest distance between the same particle in two states of one grid, m.
+inline double largestDistance(const ClothState& a, const ClothState& b)
+{
+  double largest = 0.0;
+  for (std::size_t p = 0; p < a.size(); ++p)
+  {
+    largest = std::max(largest, std::hypot(a.x[p] - b.x[p], a.y[p] - b.y[p], a.z[p] - b.z[p]));
+  }
+  return largest;
 }
 
 /// Expects the states that run() returns on 1 and on 2 threads to be the same
