@@ -205,269 +205,373 @@ struct Options
   int segments = 24;     // cantilever resolution
 };
 
-/// Applies the command line to the source; throws UsageError on a bad option.
-Options parse(int argc, char* argv[], vtkClothSimulation* source)
+/// The command line, read one option at a time; an option's values follow it.
+class CommandLine
 {
-  Options options;
-  std::vector<std::string> args(argv + 1, argv + argc);
-  std::size_t k = 0;
-  auto value = [&](const std::string& option) -> const std::string& {
+public:
+  CommandLine(int argc, char* argv[])
+    : args(argv + 1, argv + argc)
+  {
+  }
+
+  bool more() const { return k < args.size(); }
+  void advance() { ++k; }
+  const std::string& current() const { return args[k]; }
+
+  /// The next value of `option`; a usage error when the command line ends first.
+  const std::string& value(const std::string& option)
+  {
     if (k + 1 >= args.size())
     {
       throw UsageError(option + " needs a value");
     }
     return args[++k];
-  };
-  for (; k < args.size(); ++k)
+  }
+
+  double number(const std::string& option) { return parseNumber(option, value(option)); }
+  int integer(const std::string& option) { return parseInteger(option, value(option)); }
+
+private:
+  std::vector<std::string> args;
+  std::size_t k = 0;
+};
+
+// Each option group below applies option `a` (reading its values from `line`)
+// and returns true, or returns false when `a` is not one of its options.
+
+/// What clothsim does instead of simulating: --fit-loop and --help.
+bool parseCommandOption(const std::string& a, CommandLine& line, Options& options)
+{
+  if (a == "--fit-loop")
   {
-    const std::string& a = args[k];
-    if (a == "--fit-loop")
+    options.fitLoop = line.value(a);
+  }
+  else if (a == "--help" || a == "-h")
+  {
+    std::cout << Usage;
+    std::exit(0);
+  }
+  else
+  {
+    return false;
+  }
+  return true;
+}
+
+/// The scene and its grid: what is simulated, on how many particles, held how.
+bool parseSceneOption(const std::string& a, CommandLine& line, Options& options, vtkClothSimulation* source)
+{
+  if (a == "--scene")
+  {
+    options.scene = line.value(a);
+    const std::pair<const char*, int> scenes[] = { { "hanging", vtkClothSimulation::SCENE_HANGING },
+      { "wave", vtkClothSimulation::SCENE_WAVE }, { "cantilever", vtkClothSimulation::SCENE_CANTILEVER },
+      { "kes-bending-weft", vtkClothSimulation::SCENE_KES_BENDING_WEFT },
+      { "kes-bending-warp", vtkClothSimulation::SCENE_KES_BENDING_WARP },
+      { "kes-shear", vtkClothSimulation::SCENE_KES_SHEAR },
+      { "sphere-drape", vtkClothSimulation::SCENE_SPHERE_DRAPE },
+      { "table-drape", vtkClothSimulation::SCENE_TABLE_DRAPE }, { "cusick", vtkClothSimulation::SCENE_CUSICK } };
+    source->SetScene(namedChoice(a, options.scene, scenes));
+  }
+  else if (a == "--resolution")
+  {
+    const int nx = line.integer(a);
+    const int ny = line.integer(a);
+    source->SetResolution(nx, ny);
+  }
+  else if (a == "--spacing")
+  {
+    source->SetSpacing(line.number(a));
+  }
+  else if (a == "--obstacle-radius")
+  {
+    source->SetObstacleRadius(line.number(a));
+  }
+  else if (a == "--pinning")
+  {
+    const std::string& name = line.value(a);
+    if (name == "none")
     {
-      options.fitLoop = value(a);
+      source->SetPinning(vtkClothSimulation::PIN_NONE);
     }
-    else if (a == "--help" || a == "-h")
+    else if (name == "corners")
     {
-      std::cout << Usage;
-      std::exit(0);
+      source->SetPinning(vtkClothSimulation::PIN_TOP_CORNERS);
     }
-    else if (a == "--scene")
+    else if (name == "edge")
     {
-      options.scene = value(a);
-      const std::pair<const char*, int> scenes[] = { { "hanging", vtkClothSimulation::SCENE_HANGING },
-        { "wave", vtkClothSimulation::SCENE_WAVE }, { "cantilever", vtkClothSimulation::SCENE_CANTILEVER },
-        { "kes-bending-weft", vtkClothSimulation::SCENE_KES_BENDING_WEFT },
-        { "kes-bending-warp", vtkClothSimulation::SCENE_KES_BENDING_WARP },
-        { "kes-shear", vtkClothSimulation::SCENE_KES_SHEAR },
-        { "sphere-drape", vtkClothSimulation::SCENE_SPHERE_DRAPE },
-        { "table-drape", vtkClothSimulation::SCENE_TABLE_DRAPE }, { "cusick", vtkClothSimulation::SCENE_CUSICK } };
-      source->SetScene(namedChoice(a, options.scene, scenes));
-    }
-    else if (a == "--resolution")
-    {
-      const int nx = parseInteger(a, value(a));
-      const int ny = parseInteger(a, value(a));
-      source->SetResolution(nx, ny);
-    }
-    else if (a == "--preset")
-    {
-      const std::string& name = value(a);
-      bool known = false;
-      for (int preset = vtkClothSimulation::MATERIAL_CUSTOM; preset <= vtkClothSimulation::MATERIAL_WOOL_POLYESTER;
-           ++preset)
-      {
-        if (name == cloth::materialPresetName(static_cast<cloth::MaterialPreset>(preset)))
-        {
-          source->SetMaterial(preset);
-          known = true;
-        }
-      }
-      if (!known)
-      {
-        throw UsageError("unknown preset '" + name + "' (available: cotton, wool, wool-polyester, custom)");
-      }
-    }
-    else if (a == "--material")
-    {
-      source->SetMaterialFile(value(a).c_str());
-    }
-    else if (a == "--spacing")
-    {
-      source->SetSpacing(parseNumber(a, value(a)));
-    }
-    else if (a == "--areal-density")
-    {
-      source->SetArealDensity(parseNumber(a, value(a)));
-    }
-    else if (a == "--c0")
-    {
-      source->SetC0(parseNumber(a, value(a)));
-    }
-    else if (a == "--stretch-damping")
-    {
-      source->SetStretchDamping(parseNumber(a, value(a)));
-    }
-    else if (a == "--k-bending")
-    {
-      const double weft = parseNumber(a, value(a));
-      const double warp = parseNumber(a, value(a));
-      source->SetBendingK(weft, warp);
-    }
-    else if (a == "--d-bending")
-    {
-      const double weft = parseNumber(a, value(a));
-      const double warp = parseNumber(a, value(a));
-      source->SetBendingD(weft, warp);
-    }
-    else if (a == "--k-shear")
-    {
-      source->SetShearK(parseNumber(a, value(a)));
-    }
-    else if (a == "--d-shear")
-    {
-      source->SetShearD(parseNumber(a, value(a)));
-    }
-    else if (a == "--M")
-    {
-      source->SetM(parseNumber(a, value(a)));
-    }
-    else if (a == "--F")
-    {
-      source->SetF(parseNumber(a, value(a)));
-    }
-    else if (a == "--c3")
-    {
-      source->SetC3(parseNumber(a, value(a)));
-    }
-    else if (a == "--wind")
-    {
-      const double x = parseNumber(a, value(a));
-      const double y = parseNumber(a, value(a));
-      const double z = parseNumber(a, value(a));
-      source->SetWind(x, y, z);
-    }
-    else if (a == "--thickness")
-    {
-      source->SetThickness(parseNumber(a, value(a)));
-    }
-    else if (a == "--friction")
-    {
-      const double staticFriction = parseNumber(a, value(a));
-      const double kineticFriction = parseNumber(a, value(a));
-      source->SetFriction(staticFriction, kineticFriction);
-    }
-    else if (a == "--restitution")
-    {
-      source->SetRestitution(parseNumber(a, value(a)));
-    }
-    else if (a == "--self-collision")
-    {
-      source->SetSelfCollision(1);
-    }
-    else if (a == "--obstacle-radius")
-    {
-      source->SetObstacleRadius(parseNumber(a, value(a)));
-    }
-    else if (a == "--gravity")
-    {
-      const double x = parseNumber(a, value(a));
-      const double y = parseNumber(a, value(a));
-      const double z = parseNumber(a, value(a));
-      source->SetGravity(x, y, z);
-    }
-    else if (a == "--pinning")
-    {
-      const std::string& name = value(a);
-      if (name == "none")
-      {
-        source->SetPinning(vtkClothSimulation::PIN_NONE);
-      }
-      else if (name == "corners")
-      {
-        source->SetPinning(vtkClothSimulation::PIN_TOP_CORNERS);
-      }
-      else if (name == "edge")
-      {
-        source->SetPinning(vtkClothSimulation::PIN_TOP_EDGE);
-      }
-      else
-      {
-        throw UsageError("unknown pinning '" + name + "' (available: none, corners, edge)");
-      }
-    }
-    else if (a == "--duration")
-    {
-      source->SetDuration(parseNumber(a, value(a)));
-    }
-    else if (a == "--output-interval")
-    {
-      source->SetOutputInterval(parseNumber(a, value(a)));
-    }
-    else if (a == "--integrator")
-    {
-      const std::string& name = value(a);
-      const std::pair<const char*, int> integrators[] = { { "explicit-euler", vtkClothSimulation::EXPLICIT_EULER },
-        { "semi-implicit-euler", vtkClothSimulation::SEMI_IMPLICIT_EULER },
-        { "leapfrog", vtkClothSimulation::LEAPFROG }, { "rk4", vtkClothSimulation::RUNGE_KUTTA_4 },
-        { "implicit-euler-newton", vtkClothSimulation::IMPLICIT_EULER_NEWTON } };
-      source->SetIntegrator(namedChoice(a, name, integrators));
-    }
-    else if (a == "--solver")
-    {
-      const std::pair<const char*, int> solvers[] = { { "cg", vtkClothSimulation::CONJUGATE_GRADIENT },
-        { "gauss-seidel", vtkClothSimulation::GAUSS_SEIDEL } };
-      source->SetLinearSolver(namedChoice(a, value(a), solvers));
-    }
-    else if (a == "--solver-tolerance")
-    {
-      source->SetSolverTolerance(parseNumber(a, value(a)));
-    }
-    else if (a == "--solver-max-iterations")
-    {
-      source->SetSolverMaxIterations(parseInteger(a, value(a)));
-    }
-    else if (a == "--max-strain-change")
-    {
-      source->SetMaxStrainChange(parseNumber(a, value(a)));
-    }
-    else if (a == "--newton-tolerance")
-    {
-      source->SetNewtonTolerance(parseNumber(a, value(a)));
-    }
-    else if (a == "--newton-max-iterations")
-    {
-      source->SetNewtonMaxIterations(parseInteger(a, value(a)));
-    }
-    else if (a == "--newton-solver-tolerance")
-    {
-      source->SetNewtonSolverTolerance(parseNumber(a, value(a)));
-    }
-    else if (a == "--cfl")
-    {
-      source->SetCFL(parseNumber(a, value(a)));
-    }
-    else if (a == "--min-dt")
-    {
-      source->SetMinTimeStep(parseNumber(a, value(a)));
-    }
-    else if (a == "--max-dt")
-    {
-      source->SetMaxTimeStep(parseNumber(a, value(a)));
-    }
-    else if (a == "--threads")
-    {
-      options.threads = parseInteger(a, value(a));
-      if (options.threads < 1)
-      {
-        throw UsageError("--threads must be at least 1");
-      }
-    }
-    else if (a == "--output")
-    {
-      options.output = value(a);
-      options.write = true;
-      options.outputGiven = true;
-    }
-    else if (a == "--no-output")
-    {
-      options.write = false;
-    }
-    else if (a == "--overhang")
-    {
-      options.overhang = parseNumber(a, value(a));
-    }
-    else if (a == "--segments")
-    {
-      options.segments = parseInteger(a, value(a));
-    }
-    else if (a == "--quiet")
-    {
-      options.quiet = true;
+      source->SetPinning(vtkClothSimulation::PIN_TOP_EDGE);
     }
     else
     {
-      throw UsageError("unknown option '" + a + "' (see --help)");
+      throw UsageError("unknown pinning '" + name + "' (available: none, corners, edge)");
     }
   }
+  else
+  {
+    return false;
+  }
+  return true;
+}
+
+/// A shipped preset by name; a usage error listing the presets otherwise.
+void applyPreset(const std::string& name, vtkClothSimulation* source)
+{
+  bool known = false;
+  for (int preset = vtkClothSimulation::MATERIAL_CUSTOM; preset <= vtkClothSimulation::MATERIAL_WOOL_POLYESTER;
+       ++preset)
+  {
+    if (name == cloth::materialPresetName(static_cast<cloth::MaterialPreset>(preset)))
+    {
+      source->SetMaterial(preset);
+      known = true;
+    }
+  }
+  if (!known)
+  {
+    throw UsageError("unknown preset '" + name + "' (available: cotton, wool, wool-polyester, custom)");
+  }
+}
+
+/// The fabric: a preset or material file, or its weight and its stretch,
+/// bending and shear laws one by one.
+bool parseFabricOption(const std::string& a, CommandLine& line, vtkClothSimulation* source)
+{
+  if (a == "--preset")
+  {
+    applyPreset(line.value(a), source);
+  }
+  else if (a == "--material")
+  {
+    source->SetMaterialFile(line.value(a).c_str());
+  }
+  else if (a == "--areal-density")
+  {
+    source->SetArealDensity(line.number(a));
+  }
+  else if (a == "--c0")
+  {
+    source->SetC0(line.number(a));
+  }
+  else if (a == "--stretch-damping")
+  {
+    source->SetStretchDamping(line.number(a));
+  }
+  else if (a == "--k-bending")
+  {
+    const double weft = line.number(a);
+    const double warp = line.number(a);
+    source->SetBendingK(weft, warp);
+  }
+  else if (a == "--d-bending")
+  {
+    const double weft = line.number(a);
+    const double warp = line.number(a);
+    source->SetBendingD(weft, warp);
+  }
+  else if (a == "--k-shear")
+  {
+    source->SetShearK(line.number(a));
+  }
+  else if (a == "--d-shear")
+  {
+    source->SetShearD(line.number(a));
+  }
+  else if (a == "--M")
+  {
+    source->SetM(line.number(a));
+  }
+  else if (a == "--F")
+  {
+    source->SetF(line.number(a));
+  }
+  else
+  {
+    return false;
+  }
+  return true;
+}
+
+/// The world around the cloth: gravity and air.
+bool parseEnvironmentOption(const std::string& a, CommandLine& line, vtkClothSimulation* source)
+{
+  if (a == "--c3")
+  {
+    source->SetC3(line.number(a));
+  }
+  else if (a == "--wind")
+  {
+    const double x = line.number(a);
+    const double y = line.number(a);
+    const double z = line.number(a);
+    source->SetWind(x, y, z);
+  }
+  else if (a == "--gravity")
+  {
+    const double x = line.number(a);
+    const double y = line.number(a);
+    const double z = line.number(a);
+    source->SetGravity(x, y, z);
+  }
+  else
+  {
+    return false;
+  }
+  return true;
+}
+
+/// Contact with the obstacles and with the cloth itself.
+bool parseContactOption(const std::string& a, CommandLine& line, vtkClothSimulation* source)
+{
+  if (a == "--thickness")
+  {
+    source->SetThickness(line.number(a));
+  }
+  else if (a == "--friction")
+  {
+    const double staticFriction = line.number(a);
+    const double kineticFriction = line.number(a);
+    source->SetFriction(staticFriction, kineticFriction);
+  }
+  else if (a == "--restitution")
+  {
+    source->SetRestitution(line.number(a));
+  }
+  else if (a == "--self-collision")
+  {
+    source->SetSelfCollision(1);
+  }
+  else
+  {
+    return false;
+  }
+  return true;
+}
+
+/// The simulated time and how it is stepped: the integrator and its time step.
+bool parseTimeOption(const std::string& a, CommandLine& line, vtkClothSimulation* source)
+{
+  if (a == "--duration")
+  {
+    source->SetDuration(line.number(a));
+  }
+  else if (a == "--output-interval")
+  {
+    source->SetOutputInterval(line.number(a));
+  }
+  else if (a == "--integrator")
+  {
+    const std::string& name = line.value(a);
+    const std::pair<const char*, int> integrators[] = { { "explicit-euler", vtkClothSimulation::EXPLICIT_EULER },
+      { "semi-implicit-euler", vtkClothSimulation::SEMI_IMPLICIT_EULER },
+      { "leapfrog", vtkClothSimulation::LEAPFROG }, { "rk4", vtkClothSimulation::RUNGE_KUTTA_4 },
+      { "implicit-euler-newton", vtkClothSimulation::IMPLICIT_EULER_NEWTON } };
+    source->SetIntegrator(namedChoice(a, name, integrators));
+  }
+  else if (a == "--cfl")
+  {
+    source->SetCFL(line.number(a));
+  }
+  else if (a == "--min-dt")
+  {
+    source->SetMinTimeStep(line.number(a));
+  }
+  else if (a == "--max-dt")
+  {
+    source->SetMaxTimeStep(line.number(a));
+  }
+  else
+  {
+    return false;
+  }
+  return true;
+}
+
+/// The implicit steps' solves: the linear solver and the Newton iteration.
+bool parseSolverOption(const std::string& a, CommandLine& line, vtkClothSimulation* source)
+{
+  if (a == "--solver")
+  {
+    const std::pair<const char*, int> solvers[] = { { "cg", vtkClothSimulation::CONJUGATE_GRADIENT },
+      { "gauss-seidel", vtkClothSimulation::GAUSS_SEIDEL } };
+    source->SetLinearSolver(namedChoice(a, line.value(a), solvers));
+  }
+  else if (a == "--solver-tolerance")
+  {
+    source->SetSolverTolerance(line.number(a));
+  }
+  else if (a == "--solver-max-iterations")
+  {
+    source->SetSolverMaxIterations(line.integer(a));
+  }
+  else if (a == "--max-strain-change")
+  {
+    source->SetMaxStrainChange(line.number(a));
+  }
+  else if (a == "--newton-tolerance")
+  {
+    source->SetNewtonTolerance(line.number(a));
+  }
+  else if (a == "--newton-max-iterations")
+  {
+    source->SetNewtonMaxIterations(line.integer(a));
+  }
+  else if (a == "--newton-solver-tolerance")
+  {
+    source->SetNewtonSolverTolerance(line.number(a));
+  }
+  else
+  {
+    return false;
+  }
+  return true;
+}
+
+/// The run itself: threads, what is written, what is printed, and the
+/// cantilever scene's strip.
+bool parseRunOption(const std::string& a, CommandLine& line, Options& options)
+{
+  if (a == "--threads")
+  {
+    options.threads = line.integer(a);
+    if (options.threads < 1)
+    {
+      throw UsageError("--threads must be at least 1");
+    }
+  }
+  else if (a == "--output")
+  {
+    options.output = line.value(a);
+    options.write = true;
+    options.outputGiven = true;
+  }
+  else if (a == "--no-output")
+  {
+    options.write = false;
+  }
+  else if (a == "--quiet")
+  {
+    options.quiet = true;
+  }
+  else if (a == "--overhang")
+  {
+    options.overhang = line.number(a);
+  }
+  else if (a == "--segments")
+  {
+    options.segments = line.integer(a);
+  }
+  else
+  {
+    return false;
+  }
+  return true;
+}
+
+/// What the whole command line decides once read: the cantilever writes
+/// nothing, and a series written without --output goes to results/<scene>.pvd.
+void settleOutput(Options& options)
+{
   if (options.scene == "cantilever")
   {
     if (options.outputGiven)
@@ -480,6 +584,27 @@ Options parse(int argc, char* argv[], vtkClothSimulation* source)
   {
     options.output = "results/" + options.scene + ".pvd";
   }
+}
+
+/// Applies the command line to the source; throws UsageError on a bad option.
+Options parse(int argc, char* argv[], vtkClothSimulation* source)
+{
+  Options options;
+  CommandLine line(argc, argv);
+  for (; line.more(); line.advance())
+  {
+    const std::string& a = line.current();
+    // No option is in two groups, so the order they are asked in does not matter.
+    const bool known = parseCommandOption(a, line, options) || parseSceneOption(a, line, options, source) ||
+      parseFabricOption(a, line, source) || parseEnvironmentOption(a, line, source) ||
+      parseContactOption(a, line, source) || parseTimeOption(a, line, source) ||
+      parseSolverOption(a, line, source) || parseRunOption(a, line, options);
+    if (!known)
+    {
+      throw UsageError("unknown option '" + a + "' (see --help)");
+    }
+  }
+  settleOutput(options);
   return options;
 }
 
@@ -674,112 +799,71 @@ std::string reportKesTest(const Options& options, vtkClothSimulation* source, vt
   return json.str();
 }
 
-} // namespace
-
-int main(int argc, char* argv[])
+/// Applies --threads; the number of threads the run uses.
+int useThreads(const Options& options)
 {
-  vtkNew<vtkClothSimulation> source;
-  Options options;
-  try
-  {
-    options = parse(argc, argv, source);
-  }
-  catch (const UsageError& e)
-  {
-    std::cerr << "clothsim: " << e.what() << "\n";
-    return 2;
-  }
-  if (!options.fitLoop.empty())
-  {
-    return fitLoop(options.fitLoop);
-  }
   if (options.threads > 0)
   {
     cloth::setThreadCount(options.threads);
   }
-  const int threads = options.threads > 0 ? options.threads : cloth::threadCount();
-  if (options.scene == "cantilever")
-  {
-    return runCantilever(options, source, threads);
-  }
+  return options.threads > 0 ? options.threads : cloth::threadCount();
+}
 
-  ProgressReporter reporter;
-  reporter.quiet = options.quiet;
-  reporter.source = source;
-  vtkNew<vtkCallbackCommand> callback;
-  callback->SetCallback(onSourceEvent);
-  callback->SetClientData(&reporter);
-  source->AddObserver(vtkCommand::ErrorEvent, callback);
-  source->AddObserver(vtkCommand::EndEvent, callback);
-
-  source->UpdateInformation();
-  if (reporter.failed)
-  {
-    return 1;
-  }
+/// The output times the source advertises.
+std::vector<double> outputTimes(vtkClothSimulation* source)
+{
   vtkInformation* info = source->GetOutputInformation(0);
   const int count = info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
   const double* times = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
-  reporter.times.assign(times, times + count);
+  return std::vector<double>(times, times + count);
+}
 
-  const auto start = std::chrono::steady_clock::now();
-  bool ok = true;
-  if (options.write)
+/// Creates the folder the .pvd goes in; false, with a message, when it cannot.
+bool createOutputFolder(const std::string& output)
+{
+  std::filesystem::path out(output);
+  if (out.has_parent_path())
   {
-    std::filesystem::path out(options.output);
-    if (out.has_parent_path())
+    std::error_code ec;
+    std::filesystem::create_directories(out.parent_path(), ec);
+    if (ec)
     {
-      std::error_code ec;
-      std::filesystem::create_directories(out.parent_path(), ec);
-      if (ec)
-      {
-        std::cerr << "clothsim: cannot create " << out.parent_path() << ": " << ec.message() << "\n";
-        return 1;
-      }
-    }
-    vtkNew<vtkXMLPVDWriter> writer;
-    writer->SetInputConnection(source->GetOutputPort());
-    writer->SetFileName(options.output.c_str());
-    writer->WriteAllTimeStepsOn();
-    writer->SetDataModeToAppended();
-    writer->SetCompressorTypeToZLib();
-    ok = writer->Write() != 0;
-  }
-  else
-  {
-    for (double t : reporter.times)
-    {
-      if (!source->UpdateTimeStep(t))
-      {
-        ok = false;
-        break;
-      }
+      std::cerr << "clothsim: cannot create " << out.parent_path() << ": " << ec.message() << "\n";
+      return false;
     }
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!ok || reporter.failed)
-  {
-    std::cerr << "clothsim: the simulation failed (see the error above)\n";
-    return 1;
-  }
+  return true;
+}
 
-  vtkPolyData* last = source->GetOutput();
-  std::string kesFigures;
-  if (options.scene.rfind("kes-", 0) == 0)
+/// Simulates through every output time, writing each to the .pvd; false on failure.
+bool writeSeries(const std::string& output, vtkClothSimulation* source)
+{
+  vtkNew<vtkXMLPVDWriter> writer;
+  writer->SetInputConnection(source->GetOutputPort());
+  writer->SetFileName(output.c_str());
+  writer->WriteAllTimeStepsOn();
+  writer->SetDataModeToAppended();
+  writer->SetCompressorTypeToZLib();
+  return writer->Write() != 0;
+}
+
+/// Simulates through every output time without writing; false on failure.
+bool stepThrough(const std::vector<double>& times, vtkClothSimulation* source)
+{
+  for (double t : times)
   {
-    kesFigures = reportKesTest(options, source, last);
-    if (kesFigures.empty())
+    if (!source->UpdateTimeStep(t))
     {
-      return 1;
+      return false;
     }
   }
-  if (options.scene == "cusick")
-  {
-    std::cout << "Cusick drape coefficient DC = " << fieldValue(last, "DrapeCoefficient") << ", "
-              << fieldValue(last, "DrapeNodes") << " nodes, projected area "
-              << fieldValue(last, "ProjectedArea") * 1e4 << " cm^2 at t = " << fieldValue(last, "SimulationTime")
-              << " s\n";
-  }
+  return true;
+}
+
+/// Prints the last line: the run's figures as one JSON object.
+void printFigures(const Options& options, vtkClothSimulation* source, vtkPolyData* last,
+  const ProgressReporter& reporter, int threads, double wall, const std::string& kesFigures)
+{
   const double particles = static_cast<double>(last->GetNumberOfPoints());
   const double steps = fieldValue(last, "StepCount");
   double bounds[6];
@@ -812,5 +896,100 @@ int main(int argc, char* argv[])
             << ", \"drape_nodes\": " << jsonNumber(fieldValue(last, "DrapeNodes")) << kesFigures
             << ", \"output\": " << (options.write ? jsonString(options.output) : "null") << "}"
             << std::endl;
+}
+
+/// Reports a finished time series: the KES loop and reading, the Cusick
+/// drape line, then the figures; the exit code.
+int reportSeries(
+  const Options& options, vtkClothSimulation* source, const ProgressReporter& reporter, int threads, double wall)
+{
+  vtkPolyData* last = source->GetOutput();
+  std::string kesFigures;
+  if (options.scene.rfind("kes-", 0) == 0)
+  {
+    kesFigures = reportKesTest(options, source, last);
+    if (kesFigures.empty())
+    {
+      return 1;
+    }
+  }
+  if (options.scene == "cusick")
+  {
+    std::cout << "Cusick drape coefficient DC = " << fieldValue(last, "DrapeCoefficient") << ", "
+              << fieldValue(last, "DrapeNodes") << " nodes, projected area "
+              << fieldValue(last, "ProjectedArea") * 1e4 << " cm^2 at t = " << fieldValue(last, "SimulationTime")
+              << " s\n";
+  }
+  printFigures(options, source, last, reporter, threads, wall, kesFigures);
   return 0;
+}
+
+/// The time-series scenes (all but the cantilever): simulates through every
+/// output time, written or not, with progress on stderr, then reports.
+int runSeries(const Options& options, vtkClothSimulation* source, int threads)
+{
+  ProgressReporter reporter;
+  reporter.quiet = options.quiet;
+  reporter.source = source;
+  vtkNew<vtkCallbackCommand> callback;
+  callback->SetCallback(onSourceEvent);
+  callback->SetClientData(&reporter);
+  source->AddObserver(vtkCommand::ErrorEvent, callback);
+  source->AddObserver(vtkCommand::EndEvent, callback);
+
+  source->UpdateInformation();
+  if (reporter.failed)
+  {
+    return 1;
+  }
+  reporter.times = outputTimes(source);
+
+  const auto start = std::chrono::steady_clock::now();
+  bool ok = true;
+  if (options.write)
+  {
+    if (!createOutputFolder(options.output))
+    {
+      return 1;
+    }
+    ok = writeSeries(options.output, source);
+  }
+  else
+  {
+    ok = stepThrough(reporter.times, source);
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!ok || reporter.failed)
+  {
+    std::cerr << "clothsim: the simulation failed (see the error above)\n";
+    return 1;
+  }
+  return reportSeries(options, source, reporter, threads, wall);
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  vtkNew<vtkClothSimulation> source;
+  Options options;
+  try
+  {
+    options = parse(argc, argv, source);
+  }
+  catch (const UsageError& e)
+  {
+    std::cerr << "clothsim: " << e.what() << "\n";
+    return 2;
+  }
+  if (!options.fitLoop.empty())
+  {
+    return fitLoop(options.fitLoop);
+  }
+  const int threads = useThreads(options);
+  if (options.scene == "cantilever")
+  {
+    return runCantilever(options, source, threads);
+  }
+  return runSeries(options, source, threads);
 }

@@ -60,6 +60,12 @@ struct vtkClothSimulation::vtkInternals
   std::vector<ObstacleTrack> Obstacles;
   double FetchTime = 0.0; // the time the Obstacles input was last asked for, s
 
+  /// Whether `mesh`, on the input, has moved from where obstacle k is.
+  bool Moved(std::size_t k, const cloth::ObstacleMesh& mesh) const;
+  /// Whether `meshes`, on the input, are the obstacles the simulation knows,
+  /// only moved as it goes from `now` to `time`, s.
+  bool OnlyMoved(const std::vector<cloth::ObstacleMesh>& meshes, double now, double time) const;
+
   /// After a successful rebuild: the loop fit it used (points > 0), and when.
   void Rebuilt(const cloth::KesLoopFit& fit)
   {
@@ -520,11 +526,9 @@ int vtkClothSimulation::RequestUpdateExtent(
   return 1;
 }
 
-bool vtkClothSimulation::UpdateObstacles(
-  cloth::Simulation& sim, vtkInformationVector* inputs, bool fresh, double time)
+bool vtkClothSimulation::ReadObstacles(
+  vtkInformationVector* inputs, bool fresh, std::vector<cloth::ObstacleMesh>& meshes)
 {
-  vtkInternals& internals = *this->Internals;
-  std::vector<cloth::ObstacleMesh> meshes;
   int empty = 0;
   try
   {
@@ -544,46 +548,59 @@ bool vtkClothSimulation::UpdateObstacles(
   {
     vtkWarningMacro(<< empty << " of the Obstacles inputs are empty (no points) and are ignored");
   }
+  return true;
+}
 
+bool vtkClothSimulation::vtkInternals::Moved(std::size_t k, const cloth::ObstacleMesh& mesh) const
+{
+  return std::memcmp(mesh.vertices.data(), this->Obstacles[k].input.vertices.data(),
+           mesh.vertices.size() * sizeof(cloth::Vec3)) != 0;
+}
+
+bool vtkClothSimulation::vtkInternals::OnlyMoved(
+  const std::vector<cloth::ObstacleMesh>& meshes, double now, double time) const
+{
   // The same surfaces (points and triangles counted alike) move; anything else
   // replaces the obstacles.
-  bool same = !fresh && meshes.size() == internals.Obstacles.size();
+  bool same = meshes.size() == this->Obstacles.size();
   for (std::size_t k = 0; same && k < meshes.size(); ++k)
   {
-    const cloth::ObstacleMesh& before = internals.Obstacles[k].input;
+    const cloth::ObstacleMesh& before = this->Obstacles[k].input;
     same = meshes[k].vertices.size() == before.vertices.size() && meshes[k].triangles == before.triangles;
   }
-  const double now = sim.state().time;
-  auto moved = [&](std::size_t k) {
-    return std::memcmp(meshes[k].vertices.data(), internals.Obstacles[k].input.vertices.data(),
-             meshes[k].vertices.size() * sizeof(cloth::Vec3)) != 0;
-  };
   for (std::size_t k = 0; same && k < meshes.size(); ++k)
   {
-    same = !(moved(k) && !(time > now)); // moved without time passing: a new obstacle
+    same = !(this->Moved(k, meshes[k]) && !(time > now)); // moved without time passing: a new obstacle
   }
-  if (same)
+  return same;
+}
+
+bool vtkClothSimulation::MoveObstacles(std::vector<cloth::ObstacleMesh>& meshes, double now, double time)
+{
+  vtkInternals& internals = *this->Internals;
+  try
   {
-    try
+    for (std::size_t k = 0; k < meshes.size(); ++k)
     {
-      for (std::size_t k = 0; k < meshes.size(); ++k)
+      if (internals.Moved(k, meshes[k]))
       {
-        if (moved(k))
-        {
-          vtkInternals::ObstacleTrack& track = internals.Obstacles[k];
-          track.mesh->setMotion(now, track.input.vertices, time, meshes[k].vertices);
-          track.input = std::move(meshes[k]);
-        }
+        vtkInternals::ObstacleTrack& track = internals.Obstacles[k];
+        track.mesh->setMotion(now, track.input.vertices, time, meshes[k].vertices);
+        track.input = std::move(meshes[k]);
       }
     }
-    catch (const std::exception& e)
-    {
-      vtkErrorMacro(<< "Obstacles: " << e.what());
-      return false;
-    }
-    return true;
   }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< "Obstacles: " << e.what());
+    return false;
+  }
+  return true;
+}
 
+bool vtkClothSimulation::ReplaceObstacles(
+  cloth::Simulation& sim, std::vector<cloth::ObstacleMesh>& meshes, double now)
+{
   std::vector<vtkInternals::ObstacleTrack> tracks;
   cloth::ObstacleSet obstacles; // added to the scene's own by the simulation
   int dropped = 0;
@@ -622,8 +639,24 @@ bool vtkClothSimulation::UpdateObstacles(
                     << " m) to an obstacle at t = " << now << " s, the deepest " << -placement.deepest
                     << " m inside its surface; they were moved out to Thickness from it");
   }
-  internals.Obstacles = std::move(tracks);
+  this->Internals->Obstacles = std::move(tracks);
   return true;
+}
+
+bool vtkClothSimulation::UpdateObstacles(
+  cloth::Simulation& sim, vtkInformationVector* inputs, bool fresh, double time)
+{
+  std::vector<cloth::ObstacleMesh> meshes;
+  if (!this->ReadObstacles(inputs, fresh, meshes))
+  {
+    return false;
+  }
+  const double now = sim.state().time;
+  if (!fresh && this->Internals->OnlyMoved(meshes, now, time))
+  {
+    return this->MoveObstacles(meshes, now, time);
+  }
+  return this->ReplaceObstacles(sim, meshes, now);
 }
 
 int vtkClothSimulation::RequestData(

@@ -42,10 +42,13 @@
 #include "vtkClothSimulationModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <vector> // for std::vector
+
 class vtkTable;
 namespace cloth
 {
 class Simulation;
+struct ObstacleMesh;
 }
 
 class VTKCLOTHSIMULATION_EXPORT vtkClothSimulation : public vtkPolyDataAlgorithm
@@ -411,6 +414,15 @@ private:
   /// replacing them all when `fresh` or when they changed shape; false after
   /// an error.
   bool UpdateObstacles(cloth::Simulation& sim, vtkInformationVector* inputs, bool fresh, double time);
+  /// UpdateObstacles' steps. Appends the surfaces on the input to `meshes`
+  /// (warning of empty inputs when `fresh`); false after an error.
+  bool ReadObstacles(vtkInformationVector* inputs, bool fresh, std::vector<cloth::ObstacleMesh>& meshes);
+  /// Hands the known obstacles that moved their motion from `now` to `time`,
+  /// s, taking their new points from `meshes`; false after an error.
+  bool MoveObstacles(std::vector<cloth::ObstacleMesh>& meshes, double now, double time);
+  /// Replaces the obstacles of `sim` with `meshes` (taken), moving the cloth
+  /// out of them at `now`, s; false after an error.
+  bool ReplaceObstacles(cloth::Simulation& sim, std::vector<cloth::ObstacleMesh>& meshes, double now);
   /// Builds (when stale or asked for an earlier time) and advances the KES
   /// test of a KES scene; false after an error.
   bool RunKesTest(double time, vtkPolyData* output, vtkTable* loop);
