@@ -614,6 +614,13 @@ double fieldValue(vtkPolyData* data, const char* name)
   return a ? a->GetTuple1(0) : std::numeric_limits<double>::quiet_NaN();
 }
 
+/// A count from the field data as a JSON integer; null where the scene does
+/// not report it (the KES and cantilever scenes have no contact, for one).
+std::string jsonCount(double v)
+{
+  return std::isfinite(v) ? std::to_string(static_cast<long long>(v)) : "null";
+}
+
 std::string jsonNumber(double v)
 {
   if (!std::isfinite(v))
@@ -876,9 +883,9 @@ void printFigures(const Options& options, vtkClothSimulation* source, vtkPolyDat
             << ", \"integrator\": "
             << jsonString(cloth::integratorName(static_cast<cloth::Integrator>(source->GetIntegrator())))
             << ", \"steps\": " << static_cast<long long>(steps)
-            << ", \"solver_iterations\": " << static_cast<long long>(fieldValue(last, "SolverIterationsTotal"))
-            << ", \"newton_iterations\": " << static_cast<long long>(fieldValue(last, "NewtonIterationsTotal"))
-            << ", \"rejected_steps\": " << static_cast<long long>(fieldValue(last, "RejectedSteps"))
+            << ", \"solver_iterations\": " << jsonCount(fieldValue(last, "SolverIterationsTotal"))
+            << ", \"newton_iterations\": " << jsonCount(fieldValue(last, "NewtonIterationsTotal"))
+            << ", \"rejected_steps\": " << jsonCount(fieldValue(last, "RejectedSteps"))
             << ", \"frames\": " << reporter.times.size()
             << ", \"simulated_s\": " << jsonNumber(fieldValue(last, "SimulationTime"))
             << ", \"wall_s\": " << jsonNumber(wall)
@@ -890,7 +897,7 @@ void printFigures(const Options& options, vtkClothSimulation* source, vtkPolyDat
             << ", \"peak_strain\": " << jsonNumber(reporter.peakStrain)
             << ", \"min_z\": " << jsonNumber(bounds[4])
             << ", \"kinetic_energy_J\": " << jsonNumber(fieldValue(last, "KineticEnergy"))
-            << ", \"contact_count\": " << static_cast<long long>(fieldValue(last, "ContactCount"))
+            << ", \"contact_count\": " << jsonCount(fieldValue(last, "ContactCount"))
             << ", \"min_obstacle_distance_m\": " << jsonNumber(fieldValue(last, "MinObstacleDistance"))
             << ", \"drape_coefficient\": " << jsonNumber(fieldValue(last, "DrapeCoefficient"))
             << ", \"drape_nodes\": " << jsonNumber(fieldValue(last, "DrapeNodes")) << kesFigures

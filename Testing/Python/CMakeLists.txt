@@ -93,6 +93,12 @@ add_test(NAME Apps.ClothsimCantileverNeedsRigidity COMMAND clothsim --scene cant
 set_tests_properties(Apps.ClothsimCantileverNeedsRigidity PROPERTIES PASS_REGULAR_EXPRESSION
   "kBending \\(weft\\) must be > 0")
 
+# A scene without contact reports contact_count as null, not a garbage integer.
+add_test(NAME Apps.ClothsimKesBendingHasNoContactCount
+  COMMAND clothsim --scene kes-bending-weft --preset cotton --resolution 6 5 --no-output --quiet)
+set_tests_properties(Apps.ClothsimKesBendingHasNoContactCount PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"contact_count\": null")
+
 # The virtual KES shear test of cotton (G = 1.5 gf/cm/deg, 2HG = 2 gf/cm): the
 # reading within 5 % (1.425-1.575 and 1.9-2.1).
 add_test(NAME Apps.ClothsimKesShear
