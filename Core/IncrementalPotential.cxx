@@ -203,6 +203,332 @@ struct Arm
   double inverseLength = 0.0; // 0: no arm
 };
 
+using Term = IncrementalPotential::Term;
+using CentreTerms = std::array<Term, IncrementalPotential::TermsPerCentre>;
+
+/// The drag coefficient C3 a |n0.U0| (kg/s) of particle p at the step's start
+/// (AirResistance.h): n0 from the start's segment directions, U0 = wind - v0.
+double startDragCoefficient(const ModelParameters& model, const ClothState& s, const ForceField& forces, std::size_t p)
+{
+  const std::size_t row = static_cast<std::size_t>(s.grid.nx);
+  const SegmentTerms& t = forces.segments[p];
+  const std::size_t j = p % row;
+  const Vec3 east = t.unit[0], north = t.unit[1];
+  const Vec3 west = j > 0 ? -1.0 * forces.segments[p - 1].unit[0] : Vec3{};
+  const Vec3 south = p >= row ? -1.0 * forces.segments[p - row].unit[1] : Vec3{};
+  const bool hasWest = j > 0 && forces.segments[p - 1].inverseLength[0] > 0.0;
+  const bool hasSouth = p >= row && forces.segments[p - row].inverseLength[1] > 0.0;
+  const Vec3 normal = surfaceNormal(t.inverseLength[0] > 0.0 ? &east : nullptr, hasWest ? &west : nullptr,
+    t.inverseLength[1] > 0.0 ? &north : nullptr, hasSouth ? &south : nullptr);
+  const Vec3 relativeWind = model.wind - Vec3{ s.vx[p], s.vy[p], s.vz[p] };
+  return model.c3 * (s.mass[p] / model.arealDensity) * std::abs(dot(normal, relativeWind));
+}
+
+/// The nearest point of any obstacle's surface within `reach` (m) of x; its
+/// distance infinite where there is none.
+SurfacePoint nearestSurface(const ObstacleSet& obstacles, const Vec3& x, double reach)
+{
+  SurfacePoint best;
+  best.distance = std::numeric_limits<double>::infinity();
+  for (const auto& obstacle : obstacles)
+  {
+    SurfacePoint sp;
+    if (obstacle->nearest(x, reach, sp) && sp.distance < best.distance)
+    {
+      best = sp;
+    }
+  }
+  return best;
+}
+
+/// The four arms of a centre at the trial positions, from its own segments
+/// and its west and south neighbours'; an absent arm has no length.
+struct CentreArms
+{
+  Arm east, west, north, south;
+};
+
+CentreArms centreArms(
+  const std::vector<std::array<IncrementalPotential::Segment, 2>>& segments, std::size_t p, int i, int j, int nx, int ny)
+{
+  const std::size_t row = static_cast<std::size_t>(nx);
+  CentreArms arms;
+  if (j + 1 < nx)
+  {
+    arms.east = { segments[p][0].unit, segments[p][0].inverseLength };
+  }
+  if (j > 0)
+  {
+    arms.west = { -1.0 * segments[p - 1][0].unit, segments[p - 1][0].inverseLength };
+  }
+  if (i + 1 < ny)
+  {
+    arms.north = { segments[p][1].unit, segments[p][1].inverseLength };
+  }
+  if (i > 0)
+  {
+    arms.south = { -1.0 * segments[p - row][1].unit, segments[p - row][1].inverseLength };
+  }
+  return arms;
+}
+
+/// What every centre of a pass shares: the model, the state (its hysteresis
+/// branches), the sheet normals n0 held from the step's start.
+struct CentreInputs
+{
+  const ModelParameters& m;
+  const ClothState& s;
+  const std::vector<Vec3>& sheetNormal;
+  double sigma;       // the grid spacing, m
+  double quarterCell; // sigma^2 / 4, m^2
+  bool shearLoop;     // the shear hysteresis is on
+};
+
+/// One yarn direction's hinges (weft or warp): the elastic rigidity and, when
+/// `loop`, the bending hysteresis with the state's branches.
+struct HingeYarn
+{
+  double rigidity; // B, N m
+  bool loop;
+  double width; // 2HB, N
+  const std::vector<double>& branch;
+  const std::vector<double>& seen;
+};
+
+/// Hinges: elastic B (1 + e1.e2) and the loop sigma^2 (2HB/2) Phi(K - K0), of
+/// the hinge at centre p between arms a and b; its energy (J) added to `energy`.
+void bendingHinge(Term& t, const Arm& a, const Arm& b, double widthShare, const HingeYarn& yarn,
+  const CentreInputs& c, std::size_t p, double& energy)
+{
+  const ModelParameters& m = c.m;
+  const double sigma = c.sigma;
+  const double rigidity = yarn.rigidity;
+  const bool loop = yarn.loop;
+  if (!(a.inverseLength > 0.0 && b.inverseLength > 0.0) || (rigidity <= 0.0 && !loop))
+  {
+    return;
+  }
+  const ArmPair pair = armPair(a.unit, a.inverseLength, b.unit, b.inverseLength);
+  t = Term{};
+  t.active = true;
+  t.rigidity = widthShare * rigidity;
+  t.e1 = a.unit;
+  t.e2 = b.unit;
+  t.inverseL1 = a.inverseLength;
+  t.inverseL2 = b.inverseLength;
+  t.onFirst = t.rigidity * pair.cosineGradientFirst();
+  t.onSecond = t.rigidity * pair.cosineGradientSecond();
+  t.cosine = t.rigidity;
+  energy += t.rigidity * (1.0 + pair.cosine);
+  if (loop)
+  {
+    const Vec3& normal = c.sheetNormal[p];
+    const double half = 0.5 * widthShare * yarn.width; // 2HB/2 on this hinge's width, N
+    const double curvature = dot(normal, pair.e1 + pair.e2) / sigma;
+    const BranchPotential loopNow =
+      branchPotential(yarn.branch[p], curvature - yarn.seen[p], m.bendingHysteresisTransition);
+    // dK/da = (n - (n.e1) e1) / (sigma l1): force sigma^2 half s dK/dx.
+    t.g1 = pair.inverseL1 * (normal - dot(normal, pair.e1) * pair.e1);
+    t.g2 = pair.inverseL2 * (normal - dot(normal, pair.e2) * pair.e2);
+    t.onFirst += (sigma * half * loopNow.branch) * t.g1;
+    t.onSecond += (sigma * half * loopNow.branch) * t.g2;
+    t.outer = half * loopNow.stiffness;
+    t.exactOuter = t.outer;
+    t.normal = sigma * half * loopNow.branch;
+    energy += sigma * sigma * half * loopNow.potential;
+  }
+}
+
+/// One quadrant between arms a and b (both present), its loop's branch at
+/// `slot` of the state's quadrants; its energy (J) added to `energy`.
+void shearQuadrant(Term& t, const Arm& a, const Arm& b, const CentreInputs& c, std::size_t slot, double& energy)
+{
+  const ModelParameters& m = c.m;
+  const ClothState& s = c.s;
+  const double quarterCell = c.quarterCell;
+  const ArmPair pair = armPair(a.unit, a.inverseLength, b.unit, b.inverseLength);
+  const ShearAngle angle = shearAngle(pair);
+  double generalized = quarterCell * m.shearRigidity * angle.phi; // dU/dphi, N m
+  double stiffness = quarterCell * m.shearRigidity;               // d2U/dphi2
+  energy += 0.5 * quarterCell * m.shearRigidity * angle.phi * angle.phi;
+  if (c.shearLoop)
+  {
+    const double half = 0.5 * m.shearHysteresis;
+    const BranchPotential loopNow =
+      branchPotential(s.quadrantBranch[slot], angle.phi - s.quadrantAngleSeen[slot], m.shearHysteresisTransition);
+    generalized += quarterCell * half * loopNow.branch;
+    stiffness += quarterCell * half * loopNow.stiffness;
+    energy += quarterCell * half * loopNow.potential;
+  }
+  // phi = asin(e1.e2): dphi/dx = grad(e1.e2) / cos(phi).
+  t = Term{};
+  t.active = true;
+  t.e1 = a.unit;
+  t.e2 = b.unit;
+  t.inverseL1 = a.inverseLength;
+  t.inverseL2 = b.inverseLength;
+  t.g1 = pair.cosineGradientFirst();
+  t.g2 = pair.cosineGradientSecond();
+  t.onFirst = (generalized * angle.inverseSine) * t.g1;
+  t.onSecond = (generalized * angle.inverseSine) * t.g2;
+  // U(phi(c)): U'' phi'^2 grad c grad c^T + U' phi'' (the same) + U' phi' Hess c,
+  // phi' = 1 / cos(phi), phi'' = c / cos(phi)^3; Definite keeps the first.
+  const double dPhi = angle.inverseSine;
+  t.outer = stiffness * dPhi * dPhi;
+  t.exactOuter = t.outer + generalized * angle.cosine * dPhi * dPhi * dPhi;
+  t.cosine = generalized * dPhi;
+}
+
+/// Quadrants: (sigma^2/4) (G phi^2 / 2 + (2HG/2) Phi(phi - phi0)), the four at
+/// centre p into its terms 2 to 5; their energy (J) added to `energy`.
+void shearQuadrants(CentreTerms& terms, const CentreArms& arms, const CentreInputs& c, std::size_t p, double& energy)
+{
+  const Arm* pairs[4][2] = { { &arms.east, &arms.north }, { &arms.north, &arms.west }, { &arms.west, &arms.south },
+    { &arms.south, &arms.east } };
+  for (int k = 0; k < 4; ++k)
+  {
+    const Arm& a = *pairs[k][0];
+    const Arm& b = *pairs[k][1];
+    if (!(a.inverseLength > 0.0 && b.inverseLength > 0.0))
+    {
+      continue;
+    }
+    shearQuadrant(terms[static_cast<std::size_t>(2 + k)], a, b, c, 4 * p + static_cast<std::size_t>(k), energy);
+  }
+}
+
+/// One particle's row of the Hessian (N/m), in double, stored once at the end.
+struct HessianRow
+{
+  const ClothGrid& g;
+  const std::vector<std::uint8_t>& fixed;
+  int i, j;
+  Block3 block[StencilSize];
+
+  HessianRow(const ClothGrid& grid, const std::vector<std::uint8_t>& fixedPoints, int rowI, int rowJ)
+    : g(grid)
+    , fixed(fixedPoints)
+    , i(rowI)
+    , j(rowJ)
+  {
+    for (Block3& b : block)
+    {
+      b.setZero();
+    }
+  }
+
+  Block3& centre() { return block[StencilCentre]; }
+
+  /// Adds `b` to the block against the particle (di, dj) away, unless it is fixed.
+  void add(int di, int dj, const Block3& b)
+  {
+    if (!fixed[g.index(i + di, j + dj)])
+    {
+      block[stencilSlot(di, dj)] += b;
+    }
+  }
+
+  void store(BlockStencilMatrix& hessian, long long node) const
+  {
+    for (int k = 0; k < StencilSize; ++k)
+    {
+      if (hessian.isUpperOrCentre(k)) // the others are their mirrors' transposes
+      {
+        hessian.setBlock(node, k, block[k]);
+      }
+    }
+  }
+};
+
+/// Segments: C = S'' u u^T + (S'/r)(I - u u^T) + (c/h) u0 u0^T, +C on the
+/// particle, -C to the neighbour (di, dj) away; Definite clamps S'/r at >= 0 (a
+/// compressed segment's transverse stiffness is negative). u0 and c (kg/s):
+/// the segment's damping direction and coefficient.
+void addSegmentBlocks(HessianRow& row, const IncrementalPotential::Segment& t, const Vec3& dampingDirection,
+  double dampingCoefficient, double h, bool exact, int di, int dj)
+{
+  if (!(t.inverseLength > 0.0))
+  {
+    return;
+  }
+  const double transverse = (exact ? t.tension : std::max(t.tension, 0.0)) * t.inverseLength;
+  const Eigen::Vector3d u = toEigen(t.unit), u0 = toEigen(dampingDirection);
+  const Block3 c = (t.axial - transverse) * (u * u.transpose()) + transverse * Block3::Identity() +
+    (dampingCoefficient / h) * (u0 * u0.transpose());
+  row.centre() += c;
+  if (di > 0 || (di == 0 && dj > 0)) // the lower one is its mirror's transpose
+  {
+    row.add(di, dj, -c);
+  }
+}
+
+/// Term t at the centre c (as (di, dj) from the particle), of which the particle
+/// is member `role`: its blocks against the members the row keeps.
+void addTermBlocks(HessianRow& row, const Term& term, const Vec3& sheetNormal, const int* c, int t, int role,
+  const bool* kept, NeededBlocks need, bool exact)
+{
+  if (!exact && !(term.rigidity > 0.0))
+  {
+    // A rank-one term (a quadrant, a loop-only hinge): s G_role G_member^T.
+    const Eigen::Vector3d g[3] = { toEigen(term.g1), -toEigen(term.g1 + term.g2), toEigen(term.g2) };
+    const Eigen::Vector3d scaled = term.outer * g[role];
+    for (int member = 0; member < 3; ++member)
+    {
+      if (kept[member])
+      {
+        row.add(c[0] + TermMembers[t][member][0], c[1] + TermMembers[t][member][1], scaled * g[member].transpose());
+      }
+    }
+    return;
+  }
+  const ArmEndBlocks ends = termBlocks(term, sheetNormal, exact, need);
+  for (int member = 0; member < 3; ++member)
+  {
+    if (kept[member])
+    {
+      row.add(c[0] + TermMembers[t][member][0], c[1] + TermMembers[t][member][1], memberBlock(ends, role, member));
+    }
+  }
+}
+
+/// Hinges and quadrants: row `role` of each term's blocks, those the row keeps.
+void addCentreTermBlocks(
+  HessianRow& row, const std::vector<CentreTerms>& terms, const std::vector<Vec3>& sheetNormal, bool exact)
+{
+  const int nx = row.g.nx, ny = row.g.ny;
+  const RowTerms& table = rowTerms();
+  for (int centreIndex = 0; centreIndex < 5; ++centreIndex)
+  {
+    const int* c = Centres[centreIndex];
+    const int ci = row.i + c[0], cj = row.j + c[1];
+    if (ci < 0 || ci >= ny || cj < 0 || cj >= nx)
+    {
+      continue;
+    }
+    const std::size_t centre = row.g.index(ci, cj);
+    const auto& centreTerms = terms[centre];
+    for (int t = 0; t < IncrementalPotential::TermsPerCentre; ++t)
+    {
+      const Term& term = centreTerms[static_cast<std::size_t>(t)];
+      const int role = table.role[centreIndex][t];
+      if (!term.active || role < 0)
+      {
+        continue;
+      }
+      addTermBlocks(row, term, sheetNormal[centre], c, t, role, table.member[centreIndex][t],
+        table.need[centreIndex][t], exact);
+    }
+  }
+}
+
+/// Adds the symmetric block k = (xx, yy, zz, xy, xz, yz) to `target`.
+void addSymmetric(Block3& target, const std::array<double, 6>& k)
+{
+  Block3 block;
+  block << k[0], k[3], k[4], k[3], k[1], k[5], k[4], k[5], k[2];
+  target += block;
+}
+
 } // namespace
 
 void IncrementalPotential::begin(const ClothState& s, const ForceField& forces, const ModelParameters& model,
@@ -264,48 +590,37 @@ void IncrementalPotential::begin(const ClothState& s, const ForceField& forces, 
     }
     if (model.c3 > 0.0 && !Fixed[p])
     {
-      // The drag coefficient C3 a |n0.U0| at the start (AirResistance.h).
-      const std::size_t j = p % row;
-      const Vec3 east = t.unit[0], north = t.unit[1];
-      const Vec3 west = j > 0 ? -1.0 * forces.segments[p - 1].unit[0] : Vec3{};
-      const Vec3 south = p >= row ? -1.0 * forces.segments[p - row].unit[1] : Vec3{};
-      const bool hasWest = j > 0 && forces.segments[p - 1].inverseLength[0] > 0.0;
-      const bool hasSouth = p >= row && forces.segments[p - row].inverseLength[1] > 0.0;
-      const Vec3 normal = surfaceNormal(t.inverseLength[0] > 0.0 ? &east : nullptr, hasWest ? &west : nullptr,
-        t.inverseLength[1] > 0.0 ? &north : nullptr, hasSouth ? &south : nullptr);
-      const Vec3 relativeWind = model.wind - Vec3{ s.vx[p], s.vy[p], s.vz[p] };
-      AirCoefficient[p] = model.c3 * (s.mass[p] / model.arealDensity) * std::abs(dot(normal, relativeWind));
+      AirCoefficient[p] = startDragCoefficient(model, s, forces, p);
     }
     CarriedStart[p] = x0;
     if (!obstacles.empty() && !Fixed[p])
     {
-      if (obstacleSpeed > 0.0)
-      {
-        CarriedStart[p] = carriedWithSurface(obstacles, x0, h, model.contact.thickness + h * obstacleSpeed);
-      }
-      Clearance[p] = obstacleClearance(obstacles, CarriedStart[p], clearanceReach);
-      if (friction && contactForce[p] > 0.0)
-      {
-        // The surface the particle rests on: the nearest within twice the thickness.
-        SurfacePoint best;
-        best.distance = std::numeric_limits<double>::infinity();
-        for (const auto& obstacle : obstacles)
-        {
-          SurfacePoint sp;
-          if (obstacle->nearest(x0, 2.0 * model.contact.thickness, sp) && sp.distance < best.distance)
-          {
-            best = sp;
-          }
-        }
-        if (std::isfinite(best.distance))
-        {
-          FrictionForce[p] = contactForce[p];
-          FrictionNormal[p] = best.normal;
-          FrictionVelocity[p] = best.velocity;
-        }
-      }
+      holdObstacleStart(p, x0, obstacleSpeed, clearanceReach, friction ? contactForce[p] : 0.0);
     }
   }, ParticleGrain);
+}
+
+void IncrementalPotential::holdObstacleStart(
+  std::size_t p, const Vec3& x0, double obstacleSpeed, double clearanceReach, double laggedSupport)
+{
+  const ObstacleSet& obstacles = *Obstacles;
+  const double thickness = Model.contact.thickness;
+  if (obstacleSpeed > 0.0)
+  {
+    CarriedStart[p] = carriedWithSurface(obstacles, x0, H, thickness + H * obstacleSpeed);
+  }
+  Clearance[p] = obstacleClearance(obstacles, CarriedStart[p], clearanceReach);
+  if (laggedSupport > 0.0)
+  {
+    // The surface the particle rests on: the nearest within twice the thickness.
+    const SurfacePoint best = nearestSurface(obstacles, x0, 2.0 * thickness);
+    if (std::isfinite(best.distance))
+    {
+      FrictionForce[p] = laggedSupport;
+      FrictionNormal[p] = best.normal;
+      FrictionVelocity[p] = best.velocity;
+    }
+  }
 }
 
 double IncrementalPotential::obstaclePass(const ClothState& s)
@@ -420,13 +735,15 @@ void IncrementalPotential::centrePass(const ClothState& s)
   const int nx = g.nx, ny = g.ny;
   const double sigma = g.spacing;
   const std::size_t n = s.size();
-  const std::size_t row = static_cast<std::size_t>(nx);
   const ModelParameters& m = Model;
   const bool weftLoop = m.bendingHysteresisWeft > 0.0 && s.weftBranch.size() == n;
   const bool warpLoop = m.bendingHysteresisWarp > 0.0 && s.warpBranch.size() == n;
   const bool shearLoop = m.shearHysteresis > 0.0 && s.quadrantBranch.size() == 4 * n;
   const bool shearing = m.shearRigidity > 0.0 || shearLoop;
   const double quarterCell = 0.25 * sigma * sigma;
+  const CentreInputs inputs{ m, s, SheetNormal, sigma, quarterCell, shearLoop };
+  const HingeYarn weft{ m.bendingRigidityWeft, weftLoop, m.bendingHysteresisWeft, s.weftBranch, s.weftCurvatureSeen };
+  const HingeYarn warp{ m.bendingRigidityWarp, warpLoop, m.bendingHysteresisWarp, s.warpBranch, s.warpCurvatureSeen };
   parallelFor(0, ny, [&](long long rowIndex) {
     const int i = static_cast<int>(rowIndex);
     double energy = 0.0;
@@ -438,111 +755,14 @@ void IncrementalPotential::centrePass(const ClothState& s)
       {
         t.active = false;
       }
-      Arm east, west, north, south;
-      if (j + 1 < nx)
-      {
-        east = { Segments[p][0].unit, Segments[p][0].inverseLength };
-      }
-      if (j > 0)
-      {
-        west = { -1.0 * Segments[p - 1][0].unit, Segments[p - 1][0].inverseLength };
-      }
-      if (i + 1 < ny)
-      {
-        north = { Segments[p][1].unit, Segments[p][1].inverseLength };
-      }
-      if (i > 0)
-      {
-        south = { -1.0 * Segments[p - row][1].unit, Segments[p - row][1].inverseLength };
-      }
-
-      // Hinges: elastic B (1 + e1.e2) and the loop sigma^2 (2HB/2) Phi(K - K0).
-      auto hinge = [&](Term& t, const Arm& a, const Arm& b, double widthShare, double rigidity, bool loop,
-                     double width, const std::vector<double>& branch, const std::vector<double>& seen) {
-        if (!(a.inverseLength > 0.0 && b.inverseLength > 0.0) || (rigidity <= 0.0 && !loop))
-        {
-          return;
-        }
-        const ArmPair pair = armPair(a.unit, a.inverseLength, b.unit, b.inverseLength);
-        t = Term{};
-        t.active = true;
-        t.rigidity = widthShare * rigidity;
-        t.e1 = a.unit;
-        t.e2 = b.unit;
-        t.inverseL1 = a.inverseLength;
-        t.inverseL2 = b.inverseLength;
-        t.onFirst = t.rigidity * pair.cosineGradientFirst();
-        t.onSecond = t.rigidity * pair.cosineGradientSecond();
-        t.cosine = t.rigidity;
-        energy += t.rigidity * (1.0 + pair.cosine);
-        if (loop)
-        {
-          const Vec3& normal = SheetNormal[p];
-          const double half = 0.5 * widthShare * width; // 2HB/2 on this hinge's width, N
-          const double curvature = dot(normal, pair.e1 + pair.e2) / sigma;
-          const BranchPotential loopNow = branchPotential(branch[p], curvature - seen[p], m.bendingHysteresisTransition);
-          // dK/da = (n - (n.e1) e1) / (sigma l1): force sigma^2 half s dK/dx.
-          t.g1 = pair.inverseL1 * (normal - dot(normal, pair.e1) * pair.e1);
-          t.g2 = pair.inverseL2 * (normal - dot(normal, pair.e2) * pair.e2);
-          t.onFirst += (sigma * half * loopNow.branch) * t.g1;
-          t.onSecond += (sigma * half * loopNow.branch) * t.g2;
-          t.outer = half * loopNow.stiffness;
-          t.exactOuter = t.outer;
-          t.normal = sigma * half * loopNow.branch;
-          energy += sigma * sigma * half * loopNow.potential;
-        }
-      };
-      hinge(terms[0], west, east, (i == 0 || i == ny - 1) ? 0.5 : 1.0, m.bendingRigidityWeft, weftLoop,
-        m.bendingHysteresisWeft, s.weftBranch, s.weftCurvatureSeen);
-      hinge(terms[1], south, north, (j == 0 || j == nx - 1) ? 0.5 : 1.0, m.bendingRigidityWarp, warpLoop,
-        m.bendingHysteresisWarp, s.warpBranch, s.warpCurvatureSeen);
-
-      // Quadrants: (sigma^2/4) (G phi^2 / 2 + (2HG/2) Phi(phi - phi0)).
+      const CentreArms arms = centreArms(Segments, p, i, j, nx, ny);
+      // The weft hinge (west, centre, east) and the warp hinge (south, centre,
+      // north); one on an edge row (weft) or column (warp) has half a cell's width.
+      bendingHinge(terms[0], arms.west, arms.east, (i == 0 || i == ny - 1) ? 0.5 : 1.0, weft, inputs, p, energy);
+      bendingHinge(terms[1], arms.south, arms.north, (j == 0 || j == nx - 1) ? 0.5 : 1.0, warp, inputs, p, energy);
       if (shearing)
       {
-        const Arm* arms[4][2] = { { &east, &north }, { &north, &west }, { &west, &south }, { &south, &east } };
-        for (int k = 0; k < 4; ++k)
-        {
-          const Arm& a = *arms[k][0];
-          const Arm& b = *arms[k][1];
-          if (!(a.inverseLength > 0.0 && b.inverseLength > 0.0))
-          {
-            continue;
-          }
-          Term& t = terms[static_cast<std::size_t>(2 + k)];
-          const ArmPair pair = armPair(a.unit, a.inverseLength, b.unit, b.inverseLength);
-          const ShearAngle angle = shearAngle(pair);
-          double generalized = quarterCell * m.shearRigidity * angle.phi; // dU/dphi, N m
-          double stiffness = quarterCell * m.shearRigidity;               // d2U/dphi2
-          energy += 0.5 * quarterCell * m.shearRigidity * angle.phi * angle.phi;
-          if (shearLoop)
-          {
-            const std::size_t slot = 4 * p + static_cast<std::size_t>(k);
-            const double half = 0.5 * m.shearHysteresis;
-            const BranchPotential loopNow = branchPotential(
-              s.quadrantBranch[slot], angle.phi - s.quadrantAngleSeen[slot], m.shearHysteresisTransition);
-            generalized += quarterCell * half * loopNow.branch;
-            stiffness += quarterCell * half * loopNow.stiffness;
-            energy += quarterCell * half * loopNow.potential;
-          }
-          // phi = asin(e1.e2): dphi/dx = grad(e1.e2) / cos(phi).
-          t = Term{};
-          t.active = true;
-          t.e1 = a.unit;
-          t.e2 = b.unit;
-          t.inverseL1 = a.inverseLength;
-          t.inverseL2 = b.inverseLength;
-          t.g1 = pair.cosineGradientFirst();
-          t.g2 = pair.cosineGradientSecond();
-          t.onFirst = (generalized * angle.inverseSine) * t.g1;
-          t.onSecond = (generalized * angle.inverseSine) * t.g2;
-          // U(phi(c)): U'' phi'^2 grad c grad c^T + U' phi'' (the same) + U' phi' Hess c,
-          // phi' = 1 / cos(phi), phi'' = c / cos(phi)^3; Definite keeps the first.
-          const double dPhi = angle.inverseSine;
-          t.outer = stiffness * dPhi * dPhi;
-          t.exactOuter = t.outer + generalized * angle.cosine * dPhi * dPhi * dPhi;
-          t.cosine = generalized * dPhi;
-        }
+        shearQuadrants(terms, arms, inputs, p, energy);
       }
     }
     RowEnergy[static_cast<std::size_t>(i)] += energy;
@@ -672,53 +892,19 @@ void IncrementalPotential::assembleHessian(
     {
       const std::size_t p = g.index(i, j);
       const long long node = Grid.index(i, j);
-      // The row in double, stored once at the end.
-      Block3 row[StencilSize];
-      for (Block3& b : row)
-      {
-        b.setZero();
-      }
-      auto add = [&](int di, int dj, const Block3& block) {
-        if (!Fixed[g.index(i + di, j + dj)])
-        {
-          row[stencilSlot(di, dj)] += block;
-        }
-      };
-      auto store = [&] {
-        for (int k = 0; k < StencilSize; ++k)
-        {
-          if (hessian.isUpperOrCentre(k)) // the others are their mirrors' transposes
-          {
-            hessian.setBlock(node, k, row[k]);
-          }
-        }
-      };
+      HessianRow row(g, Fixed, i, j);
       if (Fixed[p])
       {
-        row[StencilCentre] = Block3::Identity();
-        store();
+        row.centre() = Block3::Identity();
+        row.store(hessian, node);
         continue;
       }
-      row[StencilCentre] +=
+      row.centre() +=
         (s.mass[p] / (h * h) + (AirCoefficient[p] + Model.viscousDamping * s.mass[p]) / h) * Block3::Identity();
-      // Segments: C = S'' u u^T + (S'/r)(I - u u^T) + (c/h) u0 u0^T, +C on the
-      // particle, -C to the neighbour; Definite clamps S'/r at >= 0 (a
-      // compressed segment's transverse stiffness is negative).
       auto segment = [&](std::size_t owner, int k, int di, int dj) {
-        const Segment& t = Segments[owner][static_cast<std::size_t>(k)];
-        if (!(t.inverseLength > 0.0))
-        {
-          return;
-        }
-        const double transverse = (exact ? t.tension : std::max(t.tension, 0.0)) * t.inverseLength;
-        const Eigen::Vector3d u = toEigen(t.unit), u0 = toEigen(DampingDirection[owner][static_cast<std::size_t>(k)]);
-        const Block3 c = (t.axial - transverse) * (u * u.transpose()) + transverse * Block3::Identity() +
-          (DampingCoefficient[owner][static_cast<std::size_t>(k)] / h) * (u0 * u0.transpose());
-        row[StencilCentre] += c;
-        if (di > 0 || (di == 0 && dj > 0)) // the lower one is its mirror's transpose
-        {
-          add(di, dj, -c);
-        }
+        const std::size_t side = static_cast<std::size_t>(k);
+        addSegmentBlocks(row, Segments[owner][side], DampingDirection[owner][side], DampingCoefficient[owner][side],
+          h, exact, di, dj);
       };
       if (j + 1 < nx)
       {
@@ -736,65 +922,15 @@ void IncrementalPotential::assembleHessian(
       {
         segment(p - static_cast<std::size_t>(nx), 1, -1, 0);
       }
-      // Hinges and quadrants: row `role` of each term's blocks, those the row keeps.
-      const RowTerms& table = rowTerms();
-      for (int centreIndex = 0; centreIndex < 5; ++centreIndex)
-      {
-        const int* c = Centres[centreIndex];
-        const int ci = i + c[0], cj = j + c[1];
-        if (ci < 0 || ci >= ny || cj < 0 || cj >= nx)
-        {
-          continue;
-        }
-        const std::size_t centre = g.index(ci, cj);
-        const auto& terms = Terms[centre];
-        for (int t = 0; t < TermsPerCentre; ++t)
-        {
-          const Term& term = terms[static_cast<std::size_t>(t)];
-          const int role = table.role[centreIndex][t];
-          if (!term.active || role < 0)
-          {
-            continue;
-          }
-          const bool* kept = table.member[centreIndex][t];
-          if (!exact && !(term.rigidity > 0.0))
-          {
-            // A rank-one term (a quadrant, a loop-only hinge): s G_role G_member^T.
-            const Eigen::Vector3d g[3] = { toEigen(term.g1), -toEigen(term.g1 + term.g2), toEigen(term.g2) };
-            const Eigen::Vector3d scaled = term.outer * g[role];
-            for (int member = 0; member < 3; ++member)
-            {
-              if (kept[member])
-              {
-                add(c[0] + TermMembers[t][member][0], c[1] + TermMembers[t][member][1],
-                  scaled * g[member].transpose());
-              }
-            }
-            continue;
-          }
-          const ArmEndBlocks ends = termBlocks(term, SheetNormal[centre], exact, table.need[centreIndex][t]);
-          for (int member = 0; member < 3; ++member)
-          {
-            if (kept[member])
-            {
-              add(c[0] + TermMembers[t][member][0], c[1] + TermMembers[t][member][1], memberBlock(ends, role, member));
-            }
-          }
-        }
-      }
+      addCentreTermBlocks(row, Terms, SheetNormal, exact);
       // R'' n n^T of the touching pairs and of the obstacles on the particle's
       // own block.
-      auto addSymmetric = [&](const std::array<double, 6>& k) {
-        Block3 block;
-        block << k[0], k[3], k[4], k[3], k[1], k[5], k[4], k[5], k[2];
-        row[StencilCentre] += block;
-      };
       if (self)
       {
-        addSymmetric(Self.stiffness[p]);
+        addSymmetric(row.centre(), Self.stiffness[p]);
       }
-      addSymmetric(ObstacleStiffness[p]);
-      store();
+      addSymmetric(row.centre(), ObstacleStiffness[p]);
+      row.store(hessian, node);
     }
   });
 }

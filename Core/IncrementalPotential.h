@@ -138,6 +138,13 @@ public:
   static constexpr int TermsPerCentre = 6; // weft hinge, warp hinge, 4 quadrants
 
 private:
+  /// begin's obstacle part for free particle p at x0 (m): its start carried
+  /// with the surface (obstacleSpeed, m/s: the fastest obstacle's), the free
+  /// distance around it up to clearanceReach (m), and where laggedSupport (N,
+  /// the last step's normal force; 0: no friction) is positive, the surface
+  /// its friction acts along.
+  void holdObstacleStart(
+    std::size_t p, const Vec3& x0, double obstacleSpeed, double clearanceReach, double laggedSupport);
   /// Energies into RowEnergy; pass 0 writes, pass 1 adds.
   void segmentPass(const ClothState& state);
   void centrePass(const ClothState& state);
