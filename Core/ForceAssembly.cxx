@@ -83,57 +83,583 @@ struct Arm
   std::size_t end = 0;
 };
 
+/// What the three passes read and write, fetched once per assembly: the state's
+/// and the output's arrays and the model's constants.
+struct Assembly
+{
+  const ClothState& s;
+  const ModelParameters& model;
+  const ClothGrid& g;
+  const int nx;
+  const int ny;
+  const double sigma;
+  const double predictionStep; // s
+  const std::size_t row;
+  const double* px;
+  const double* py;
+  const double* pz;
+  const double* vx;
+  const double* vy;
+  const double* vz;
+  const double* m;
+  const std::uint8_t* pinned;
+  double* fx;
+  double* fy;
+  double* fz;
+  double* strainOut;
+  SegmentTerms* segments;
+  double* inverseMass;
+  double* rootInverseMass;
+  const Vec3 gravity;
+  const double c0;
+  const double damping;
+  const double c3;
+  const Vec3 wind;
+  const double inverseDensity; // particle area = mass / w
+  const double bendWeft;
+  const double bendWarp;
+  const double shear;
+  // Hysteresis needs its branch state; a state without it (never advanced) is
+  // elastic.
+  const bool weftHysteresis;
+  const bool warpHysteresis;
+  const double kt;
+  const double hysteresisSlope; // 1/Kt, m
+  const bool shearHysteresis;
+  const double halfShearWidth; // N/m
+  const double phit;
+  const double shearSlope; // N/m/rad
+  double* shearAngleOut;
+  double* weftCurvatureOut;
+  double* warpCurvatureOut;
+  Vec3* sheetNormalOut;
+  const HysteresisAccess& hysteresis;
+  // Pass 1's output, null when the model has no bending, shear or hysteresis.
+  CentreTerms* terms = nullptr;
+
+  Assembly(const ClothState& state, const ModelParameters& parameters, double prediction, ForceField& out,
+    const HysteresisAccess& access)
+    : s(state)
+    , model(parameters)
+    , g(state.grid)
+    , nx(g.nx)
+    , ny(g.ny)
+    , sigma(g.spacing)
+    , predictionStep(prediction)
+    , row(static_cast<std::size_t>(nx))
+    , px(s.x.data())
+    , py(s.y.data())
+    , pz(s.z.data())
+    , vx(s.vx.data())
+    , vy(s.vy.data())
+    , vz(s.vz.data())
+    , m(s.mass.data())
+    , pinned(s.pinned.data())
+    , fx(out.fx.data())
+    , fy(out.fy.data())
+    , fz(out.fz.data())
+    , strainOut(out.strain.data())
+    , segments(out.segments.data())
+    , inverseMass(out.inverseMass.data())
+    , rootInverseMass(out.rootInverseMass.data())
+    , gravity(model.gravity)
+    , c0(model.c0)
+    , damping(model.stretchDamping)
+    , c3(model.c3)
+    , wind(model.wind)
+    , inverseDensity(1.0 / model.arealDensity)
+    , bendWeft(model.bendingRigidityWeft)
+    , bendWarp(model.bendingRigidityWarp)
+    , shear(model.shearRigidity)
+    , weftHysteresis(model.bendingHysteresisWeft > 0.0 && s.weftBranch.size() == s.size())
+    , warpHysteresis(model.bendingHysteresisWarp > 0.0 && s.warpBranch.size() == s.size())
+    , kt(model.bendingHysteresisTransition)
+    , hysteresisSlope(1.0 / kt)
+    , shearHysteresis(model.shearHysteresis > 0.0 && s.quadrantBranch.size() == 4 * s.size())
+    , halfShearWidth(0.5 * model.shearHysteresis)
+    , phit(model.shearHysteresisTransition)
+    , shearSlope(2.0 * halfShearWidth / phit)
+    , shearAngleOut(out.shearAngle.data())
+    , weftCurvatureOut(out.weftCurvature.data())
+    , warpCurvatureOut(out.warpCurvature.data())
+    , sheetNormalOut(out.sheetNormal.data())
+    , hysteresis(access)
+  {
+  }
+};
+
+/// A particle with its four arms; inverseLength 0 where the grid (or the cut
+/// specimen) has none.
+struct Site
+{
+  int i = 0, j = 0;
+  std::size_t p = 0;
+  Arm east, west, north, south;
+
+  bool hasEast() const { return east.inverseLength > 0.0; }
+  bool hasWest() const { return west.inverseLength > 0.0; }
+  bool hasNorth() const { return north.inverseLength > 0.0; }
+  bool hasSouth() const { return south.inverseLength > 0.0; }
+};
+
+/// The particle at row i, column j and its arms, from pass 0's segments.
+Site siteAt(const Assembly& c, int i, int j)
+{
+  Site site;
+  site.i = i;
+  site.j = j;
+  const std::size_t p = c.g.index(i, j);
+  site.p = p;
+  const SegmentTerms* segments = c.segments;
+  if (j + 1 < c.nx)
+  {
+    site.east = { segments[p].unit[0], segments[p].inverseLength[0], p + 1 };
+  }
+  if (j > 0)
+  {
+    site.west = { -1.0 * segments[p - 1].unit[0], segments[p - 1].inverseLength[0], p - 1 };
+  }
+  if (i + 1 < c.ny)
+  {
+    site.north = { segments[p].unit[1], segments[p].inverseLength[1], p + c.row };
+  }
+  if (i > 0)
+  {
+    site.south = { -1.0 * segments[p - c.row].unit[1], segments[p - c.row].inverseLength[1], p - c.row };
+  }
+  return site;
+}
+
+// ---- Pass 0: stretch segments ----------------------------------------------
+
+/// Segment k of particle p, to q (eq. 18 with the section 4.1 damping), into t.
+void stretchSegment(const Assembly& c, RowAccumulator& acc, SegmentTerms& t, int k, std::size_t p, std::size_t q)
+{
+  const double* px = c.px;
+  const double* py = c.py;
+  const double* pz = c.pz;
+  const double* vx = c.vx;
+  const double* vy = c.vy;
+  const double* vz = c.vz;
+  const double sigma = c.sigma;
+  const Vec3 d{ px[q] - px[p], py[q] - py[p], pz[q] - pz[p] };
+  const double r = norm(d);
+  const double inverseLength = 1.0 / r;
+  const Vec3 u = inverseLength * d;
+  const SegmentResponse now = stretchResponse(r, sigma, c.c0);
+  const double closingSpeed = dot(Vec3{ vx[q] - vx[p], vy[q] - vy[p], vz[q] - vz[p] }, u);
+  t.unit[k] = u;
+  t.inverseLength[k] = inverseLength;
+  t.tension[k] = now.force + stretchDampingForce(c.damping, c.m[p], c.m[q], closingSpeed);
+  t.strain[k] = (r - sigma) / sigma;
+  acc.stretchEnergy += now.energy;
+  // Stiffness felt within the next step: axial d2U/dr2 at the predicted
+  // lengths either side (it is 0 at sigma and grows away from it on both
+  // wells, so its largest over [r - reach, r + reach] is at an end), and the
+  // geometric (transverse) stiffness |F|/r.
+  const double reach = c.predictionStep * std::abs(closingSpeed);
+  const double longer = stretchResponse(r + reach, sigma, c.c0).stiffness;
+  const double shorter = stretchResponse(std::max(r - reach, 0.5 * r), sigma, c.c0).stiffness;
+  t.stiffness[k] = std::max({ longer, shorter, std::abs(now.force) * inverseLength });
+}
+
+/// Pass 0 on row i: the east and north segment of every particle, and its
+/// inverse masses.
+void stretchSegmentsRow(const Assembly& c, int i, RowAccumulator& acc)
+{
+  for (int j = 0; j < c.nx; ++j)
+  {
+    const std::size_t p = c.g.index(i, j);
+    c.inverseMass[p] = 1.0 / c.m[p];
+    c.rootInverseMass[p] = std::sqrt(c.inverseMass[p]);
+    SegmentTerms& t = c.segments[p]; // in place, as the centre terms below
+    t = SegmentTerms{};
+    // A cut specimen (ClothState::present) has no segment to a point outside it.
+    if (j + 1 < c.nx && c.s.linked(p, p + 1))
+    {
+      stretchSegment(c, acc, t, 0, p, p + 1);
+    }
+    if (i + 1 < c.ny && c.s.linked(p, p + c.row))
+    {
+      stretchSegment(c, acc, t, 1, p, p + c.row);
+    }
+  }
+}
+
+// ---- Pass 1: bending hinges and shear quadrants at their centres -----------
+
+/// Pass 1 at one centre particle: its site, the terms it stores and the row's
+/// sums.
+struct CentrePass
+{
+  const Assembly& c;
+  const Site& site;
+  CentreTerms& t;
+  RowAccumulator& acc;
+
+  /// Adds a term's share of the stiffness bound, for each of its particles
+  /// (Gershgorin with the lightest of them: 1/m + 1/sqrt(m m') <= 2/m_min).
+  void share(double& slot, double bound, std::size_t a, std::size_t b) const
+  {
+    const double* inverseMass = c.inverseMass;
+    slot += 2.0 * bound * std::max(std::max(inverseMass[a], inverseMass[site.p]), inverseMass[b]);
+  }
+};
+
+/// The four quadrants of a centre (CentreTerms order): their arms, and where
+/// both arms exist, the arm pair and its shear angle.
+struct Quadrants
+{
+  const Arm* arms[4][2];
+  ArmPair pairs[4];
+  ShearAngle angles[4];
+  bool present[4] = { false, false, false, false };
+
+  explicit Quadrants(const Site& site)
+    : arms{ { &site.east, &site.north }, { &site.north, &site.west }, { &site.west, &site.south },
+      { &site.south, &site.east } }
+  {
+  }
+
+  /// Evaluates the present quadrants' arm pairs and angles, and from them returns
+  /// the sheet normal the bending hysteresis needs, the normalised mean of the
+  /// unit shearing normals e1 x e2 / |e1 x e2| (section 3.4, as AirResistance.h's
+  /// surfaceNormal; |e1 x e2| = cos(phi) is at hand).
+  Vec3 evaluate()
+  {
+    Vec3 normal;
+    for (int k = 0; k < 4; ++k)
+    {
+      const Arm& a = *arms[k][0];
+      const Arm& b = *arms[k][1];
+      present[k] = a.inverseLength > 0.0 && b.inverseLength > 0.0;
+      if (present[k])
+      {
+        pairs[k] = armPair(a.unit, a.inverseLength, b.unit, b.inverseLength);
+        angles[k] = shearAngle(pairs[k]);
+        normal += angles[k].inverseSine * cross(pairs[k].e1, pairs[k].e2);
+      }
+    }
+    const double length = norm(normal);
+    return length > 1e-12 ? (1.0 / length) * normal : Vec3{};
+  }
+};
+
+/// One family of bending hinges (weft or warp) as pass 1 evaluates it.
+struct HingeFamily
+{
+  double rigidity;             // elastic bending rigidity (model.bendingRigidity*)
+  bool loop;                   // with hysteresis
+  double width;                // the loop's width 2HB (model.bendingHysteresis*)
+  const BranchArray& branches; // its hysteresis branches
+};
+
+/// One hinge (ends a and b around the centre): its elastic part and its loop,
+/// both on the same arms; forces into slots, stiffness into omegaSlot. A weft
+/// hinge stands for a strip of cloth sigma wide, half of that on the first
+/// and last row (like the particle masses); likewise a warp hinge on the
+/// first and last column.
+void bendingHinge(const CentrePass& at, const Vec3& normal, const Arm& a, const Arm& b, double widthShare,
+  const HingeFamily& family, Vec3* slots, double& omegaSlot, double& curvature)
+{
+  const Assembly& c = at.c;
+  const ArmPair pair = armPair(a.unit, a.inverseLength, b.unit, b.inverseLength);
+  if (family.rigidity > 0.0)
+  {
+    const HingeResponse h = hingeResponse(pair, widthShare * family.rigidity, c.sigma);
+    slots[0] += h.onFirst;
+    slots[1] += h.onSecond;
+    curvature = h.curvature;
+    at.acc.bendingEnergy += h.energy;
+    at.share(omegaSlot, h.stiffnessBound, a.end, b.end);
+  }
+  if (family.loop)
+  {
+    const double branch =
+      family.branches.at(at.site.p, signedCurvature(pair, normal, c.sigma), c.kt, c.hysteresis.start);
+    // The hysteretic moment (2HB/2) s, scaled by the width share.
+    const double half = 0.5 * widthShare * family.width;
+    const HysteresisForces f = bendingHysteresisForces(pair, normal, half * branch,
+      2.0 * half * c.hysteresisSlope, c.sigma); // dM/dK <= 2 (2HB/2) / Kt
+    slots[0] += f.onFirst;
+    slots[1] += f.onSecond;
+    at.share(omegaSlot, f.stiffnessBound, a.end, b.end);
+  }
+}
+
+/// The present shear quadrants of the centre, elastic and hysteretic, into
+/// at.t; returns their mean |phi| (0 without quadrants).
+double shearQuadrants(const CentrePass& at, const Quadrants& quadrants)
+{
+  const Assembly& c = at.c;
+  CentreTerms& t = at.t;
+  double angleSum = 0.0;
+  int count = 0;
+  for (int k = 0; k < 4; ++k)
+  {
+    if (!quadrants.present[k])
+    {
+      continue;
+    }
+    const Arm& a = *quadrants.arms[k][0];
+    const Arm& b = *quadrants.arms[k][1];
+    const ArmPair& pair = quadrants.pairs[k];
+    const ShearAngle& angle = quadrants.angles[k];
+    const QuadrantResponse q = quadrantResponse(pair, angle, c.shear, c.sigma);
+    t.quadrant[k][0] = q.onFirst;
+    t.quadrant[k][1] = q.onSecond;
+    at.acc.shearEnergy += q.energy;
+    angleSum += std::abs(q.angle);
+    ++count;
+    at.share(t.quadrantOmegaSquared[k], q.stiffnessBound, a.end, b.end);
+    if (c.shearHysteresis)
+    {
+      const double branch = c.hysteresis.quadrant.at(
+        4 * at.site.p + static_cast<std::size_t>(k), angle.phi, c.phit, c.hysteresis.start);
+      const ShearHysteresisForces h =
+        shearHysteresisForces(pair, angle, c.halfShearWidth * branch, c.shearSlope, c.sigma);
+      t.quadrant[k][0] += h.onFirst;
+      t.quadrant[k][1] += h.onSecond;
+      at.share(t.quadrantOmegaSquared[k], h.stiffnessBound, a.end, b.end);
+    }
+  }
+  return count > 0 ? angleSum / count : 0.0;
+}
+
+/// Pass 1 at particle (i, j): the hinges and quadrants centred on it, with the
+/// forces they exert on its neighbours stored in its CentreTerms.
+void centreTermsAt(const Assembly& c, int i, int j, RowAccumulator& acc)
+{
+  const Site site = siteAt(c, i, j);
+  const std::size_t p = site.p;
+  // Built in place: a local copy would be zeroed and then copied, 336
+  // bytes twice per particle, which the profile showed as a hot spot.
+  CentreTerms& t = c.terms[p];
+  t = CentreTerms{};
+  const CentrePass at{ c, site, t, acc };
+  const bool weftHinge =
+    (c.bendWeft > 0.0 || c.weftHysteresis) && site.hasWest() && site.hasEast();
+  const bool warpHinge =
+    (c.bendWarp > 0.0 || c.warpHysteresis) && site.hasSouth() && site.hasNorth();
+  double weftCurvature = 0.0, warpCurvature = 0.0;
+  Quadrants quadrants(site);
+  const bool shearing = c.shear > 0.0 || c.shearHysteresis;
+  const bool needsNormal = (c.weftHysteresis && weftHinge) || (c.warpHysteresis && warpHinge);
+  Vec3 normal;
+  if (shearing || needsNormal)
+  {
+    normal = quadrants.evaluate();
+  }
+  if (needsNormal)
+  {
+    c.sheetNormalOut[p] = normal;
+  }
+  if (weftHinge)
+  {
+    const HingeFamily weft{ c.bendWeft, c.weftHysteresis, c.model.bendingHysteresisWeft, c.hysteresis.weft };
+    bendingHinge(at, normal, site.west, site.east, (i == 0 || i == c.ny - 1) ? 0.5 : 1.0, weft, t.weftHinge,
+      t.weftOmegaSquared, weftCurvature);
+  }
+  if (warpHinge)
+  {
+    const HingeFamily warp{ c.bendWarp, c.warpHysteresis, c.model.bendingHysteresisWarp, c.hysteresis.warp };
+    bendingHinge(at, normal, site.south, site.north, (j == 0 || j == c.nx - 1) ? 0.5 : 1.0, warp, t.warpHinge,
+      t.warpOmegaSquared, warpCurvature);
+  }
+  c.shearAngleOut[p] = shearing ? shearQuadrants(at, quadrants) : 0.0;
+  c.weftCurvatureOut[p] = weftCurvature;
+  c.warpCurvatureOut[p] = warpCurvature;
+}
+
+// ---- Pass 2: gather everything on each particle ----------------------------
+
+/// Pass 2's sums on one particle.
+struct Gathered
+{
+  Vec3 force;                // N
+  double omegaSquared = 0.0; // rad^2/s^2
+  double strain = -1.0;
+};
+
+/// Segment k of particle owner, seen from p along arm (unit vector from p).
+void gatherSegment(const Assembly& c, std::size_t p, const Arm& arm, std::size_t owner, int k, Gathered& sum)
+{
+  const SegmentTerms& t = c.segments[owner];
+  sum.force += t.tension[k] * arm.unit;
+  sum.strain = std::max(sum.strain, t.strain[k]);
+  sum.omegaSquared += t.stiffness[k] * (c.inverseMass[p] + c.rootInverseMass[p] * c.rootInverseMass[arm.end]);
+}
+
+/// The four segments of the particle.
+void gatherSegments(const Assembly& c, const Site& site, Gathered& sum)
+{
+  const std::size_t p = site.p;
+  if (site.hasEast())
+  {
+    gatherSegment(c, p, site.east, p, 0, sum);
+  }
+  if (site.hasWest())
+  {
+    gatherSegment(c, p, site.west, p - 1, 0, sum);
+  }
+  if (site.hasNorth())
+  {
+    gatherSegment(c, p, site.north, p, 1, sum);
+  }
+  if (site.hasSouth())
+  {
+    gatherSegment(c, p, site.south, p - c.row, 1, sum);
+  }
+}
+
+/// The hinges and quadrants that act on the particle: its own and its
+/// neighbours' (pass 1).
+void gatherCentreTerms(const Assembly& c, const Site& site, Gathered& sum)
+{
+  const CentreTerms* terms = c.terms;
+  const std::size_t p = site.p;
+  // Own hinges and quadrants: the centre takes minus the forces on the ends.
+  const CentreTerms& own = terms[p];
+  Vec3 reaction = own.weftHinge[0] + own.weftHinge[1] + own.warpHinge[0] + own.warpHinge[1];
+  for (const auto& q : own.quadrant)
+  {
+    reaction += q[0] + q[1];
+  }
+  sum.force -= reaction;
+  sum.omegaSquared += own.totalOmegaSquared();
+  // Neighbours' terms with p as an arm end (see CentreTerms for the slots),
+  // with the stiffness shares of exactly those terms.
+  if (site.hasEast())
+  {
+    const CentreTerms& t = terms[p + 1]; // p is its west end
+    sum.force += t.weftHinge[0] + t.quadrant[1][1] + t.quadrant[2][0];
+    sum.omegaSquared += t.weftOmegaSquared + t.quadrantOmegaSquared[1] + t.quadrantOmegaSquared[2];
+  }
+  if (site.hasWest())
+  {
+    const CentreTerms& t = terms[p - 1]; // p is its east end
+    sum.force += t.weftHinge[1] + t.quadrant[0][0] + t.quadrant[3][1];
+    sum.omegaSquared += t.weftOmegaSquared + t.quadrantOmegaSquared[0] + t.quadrantOmegaSquared[3];
+  }
+  if (site.hasNorth())
+  {
+    const CentreTerms& t = terms[p + c.row]; // p is its south end
+    sum.force += t.warpHinge[0] + t.quadrant[2][1] + t.quadrant[3][0];
+    sum.omegaSquared += t.warpOmegaSquared + t.quadrantOmegaSquared[2] + t.quadrantOmegaSquared[3];
+  }
+  if (site.hasSouth())
+  {
+    const CentreTerms& t = terms[p - c.row]; // p is its north end
+    sum.force += t.warpHinge[1] + t.quadrant[0][1] + t.quadrant[1][0];
+    sum.omegaSquared += t.warpOmegaSquared + t.quadrantOmegaSquared[0] + t.quadrantOmegaSquared[1];
+  }
+}
+
+/// Air resistance (eq. 21) on the particle moving at vel with mass mp.
+void gatherAir(const Assembly& c, const Site& site, const Vec3& vel, double mp, Gathered& sum, RowAccumulator& acc)
+{
+  const Vec3 normal = surfaceNormal(site.hasEast() ? &site.east.unit : nullptr,
+    site.hasWest() ? &site.west.unit : nullptr, site.hasNorth() ? &site.north.unit : nullptr,
+    site.hasSouth() ? &site.south.unit : nullptr);
+  const Vec3 relativeWind = c.wind - vel;
+  sum.force += airForce(c.c3, mp * c.inverseDensity, normal, relativeWind);
+  if (!c.pinned[site.p])
+  {
+    acc.airSpeedMax = std::max(acc.airSpeedMax, norm(relativeWind));
+  }
+}
+
+/// Pass 2 at particle (i, j): gravity, viscous damping, its four segments,
+/// the hinges and quadrants acting on it and air, into its force; and its
+/// share of the row's sums.
+void gatherParticle(const Assembly& c, int i, int j, RowAccumulator& acc)
+{
+  const Site site = siteAt(c, i, j);
+  const std::size_t p = site.p;
+  const Vec3 pos{ c.px[p], c.py[p], c.pz[p] };
+  const Vec3 vel{ c.vx[p], c.vy[p], c.vz[p] };
+  const double mp = c.m[p];
+  Gathered sum{ mp * c.gravity - (mp * c.model.viscousDamping) * vel };
+  gatherSegments(c, site, sum);
+  if (c.terms)
+  {
+    gatherCentreTerms(c, site, sum);
+  }
+  if (c.c3 > 0.0)
+  {
+    gatherAir(c, site, vel, mp, sum, acc);
+  }
+
+  const Vec3& force = sum.force;
+  c.fx[p] = force.x;
+  c.fy[p] = force.y;
+  c.fz[p] = force.z;
+  c.strainOut[p] = sum.strain;
+  acc.strainMax = std::max(acc.strainMax, sum.strain);
+  acc.gravityEnergy -= mp * dot(c.gravity, pos);
+  acc.finite = acc.finite && isFinite(force) && isFinite(pos) && isFinite(vel);
+  if (!c.pinned[p])
+  {
+    const double speedSquared = dot(vel, vel);
+    acc.kineticEnergy += 0.5 * mp * speedSquared;
+    acc.speedMax = std::max(acc.speedMax, std::sqrt(speedSquared));
+    acc.omegaSquaredMax = std::max(acc.omegaSquaredMax, sum.omegaSquared);
+  }
+}
+
+// ---- The summary -----------------------------------------------------------
+
+/// The rows' partial sums, added in row order.
+ForceSummary sumRows(const Assembly& c, const std::vector<RowAccumulator>& rows)
+{
+  ForceSummary summary;
+  summary.strainMax = -1.0;
+  for (const RowAccumulator& r : rows)
+  {
+    summary.omegaSquaredMax = std::max(summary.omegaSquaredMax, r.omegaSquaredMax);
+    summary.speedMax = std::max(summary.speedMax, r.speedMax);
+    // |d(|n.U| U)/dU| <= 2 |U| and area / mass = 1 / w for every particle.
+    summary.dampingRateMax = std::max(
+      summary.dampingRateMax, 2.0 * c.c3 * r.airSpeedMax * c.inverseDensity + c.model.viscousDamping);
+    summary.strainMax = std::max(summary.strainMax, r.strainMax);
+    summary.stretchEnergy += r.stretchEnergy;
+    summary.bendingEnergy += r.bendingEnergy;
+    summary.shearEnergy += r.shearEnergy;
+    summary.gravityEnergy += r.gravityEnergy;
+    summary.kineticEnergy += r.kineticEnergy;
+    summary.finite = summary.finite && r.finite;
+  }
+  return summary;
+}
+
+/// Self-collision repulsion, added to the forces when the model has it.
+void selfCollision(const Assembly& c, ForceField& out, ForceSummary& summary)
+{
+  if (c.model.contact.selfCollision)
+  {
+    const SelfRepulsion repulsion =
+      addSelfRepulsion(c.s, c.model, c.predictionStep, summary.speedMax, out.self, out.fx, out.fy, out.fz);
+    summary.repulsionEnergy = repulsion.energy;
+    summary.omegaSquaredMax = std::max(summary.omegaSquaredMax, repulsion.omegaSquaredMax);
+  }
+  else
+  {
+    out.self.pairs = 0;
+    out.self.start.clear();
+    out.self.stiffness.clear();
+  }
+}
+
 ForceSummary assemble(const ClothState& s, const ModelParameters& model, double predictionStep,
   ForceField& out, const HysteresisAccess& hysteresis)
 {
-  const ClothGrid& g = s.grid;
-  const int nx = g.nx;
-  const int ny = g.ny;
-  const double sigma = g.spacing;
   if (out.fx.size() != s.size() || out.segments.size() != s.size() || out.sheetNormal.size() != s.size())
   {
     out.resize(s.size());
   }
-
-  const double* px = s.x.data();
-  const double* py = s.y.data();
-  const double* pz = s.z.data();
-  const double* vx = s.vx.data();
-  const double* vy = s.vy.data();
-  const double* vz = s.vz.data();
-  const double* m = s.mass.data();
-  const std::uint8_t* pinned = s.pinned.data();
-  double* fx = out.fx.data();
-  double* fy = out.fy.data();
-  double* fz = out.fz.data();
-  double* strainOut = out.strain.data();
-  SegmentTerms* segments = out.segments.data();
-  double* inverseMass = out.inverseMass.data();
-  double* rootInverseMass = out.rootInverseMass.data();
-  const Vec3 gravity = model.gravity;
-  const double c0 = model.c0;
-  const double damping = model.stretchDamping;
-  const double c3 = model.c3;
-  const Vec3 wind = model.wind;
-  const double inverseDensity = 1.0 / model.arealDensity; // particle area = mass / w
-  const double bendWeft = model.bendingRigidityWeft;
-  const double bendWarp = model.bendingRigidityWarp;
-  const double shear = model.shearRigidity;
-  // Hysteresis needs its branch state; a state without it (never advanced) is
-  // elastic.
-  const bool weftHysteresis = model.bendingHysteresisWeft > 0.0 && s.weftBranch.size() == s.size();
-  const bool warpHysteresis = model.bendingHysteresisWarp > 0.0 && s.warpBranch.size() == s.size();
-  const double kt = model.bendingHysteresisTransition;
-  const double hysteresisSlope = 1.0 / kt; // 1/Kt, m
-  const bool shearHysteresis = model.shearHysteresis > 0.0 && s.quadrantBranch.size() == 4 * s.size();
-  const double halfShearWidth = 0.5 * model.shearHysteresis;               // N/m
-  const double phit = model.shearHysteresisTransition;
-  const double shearSlope = 2.0 * halfShearWidth / phit; // N/m/rad
-  double* shearAngleOut = out.shearAngle.data();
-  double* weftCurvatureOut = out.weftCurvature.data();
-  double* warpCurvatureOut = out.warpCurvature.data();
-  Vec3* sheetNormalOut = out.sheetNormal.data();
-  const std::size_t row = static_cast<std::size_t>(nx);
+  Assembly c(s, model, predictionStep, out, hysteresis);
+  const int nx = c.nx;
+  const int ny = c.ny;
 
   // Per-row partial sums, added in row order afterwards: the energies come out
   // bit-identical whatever the number of threads.
@@ -142,205 +668,21 @@ ForceSummary assemble(const ClothState& s, const ModelParameters& model, double 
   // Pass 0: the east and north segment of every particle.
   parallelFor(0, ny, [&](long long rowIndex) {
     const int i = static_cast<int>(rowIndex);
-    RowAccumulator& acc = rows[static_cast<std::size_t>(i)];
-    for (int j = 0; j < nx; ++j)
-    {
-      const std::size_t p = g.index(i, j);
-      inverseMass[p] = 1.0 / m[p];
-      rootInverseMass[p] = std::sqrt(inverseMass[p]);
-      SegmentTerms& t = segments[p]; // in place, as the centre terms below
-      t = SegmentTerms{};
-      auto segment = [&](int k, std::size_t q) {
-        const Vec3 d{ px[q] - px[p], py[q] - py[p], pz[q] - pz[p] };
-        const double r = norm(d);
-        const double inverseLength = 1.0 / r;
-        const Vec3 u = inverseLength * d;
-        const SegmentResponse now = stretchResponse(r, sigma, c0);
-        const double closingSpeed = dot(Vec3{ vx[q] - vx[p], vy[q] - vy[p], vz[q] - vz[p] }, u);
-        t.unit[k] = u;
-        t.inverseLength[k] = inverseLength;
-        t.tension[k] = now.force + stretchDampingForce(damping, m[p], m[q], closingSpeed);
-        t.strain[k] = (r - sigma) / sigma;
-        acc.stretchEnergy += now.energy;
-        // Stiffness felt within the next step: axial d2U/dr2 at the predicted
-        // lengths either side (it is 0 at sigma and grows away from it on both
-        // wells, so its largest over [r - reach, r + reach] is at an end), and the
-        // geometric (transverse) stiffness |F|/r.
-        const double reach = predictionStep * std::abs(closingSpeed);
-        const double longer = stretchResponse(r + reach, sigma, c0).stiffness;
-        const double shorter = stretchResponse(std::max(r - reach, 0.5 * r), sigma, c0).stiffness;
-        t.stiffness[k] = std::max({ longer, shorter, std::abs(now.force) * inverseLength });
-      };
-      // A cut specimen (ClothState::present) has no segment to a point outside it.
-      if (j + 1 < nx && s.linked(p, p + 1))
-      {
-        segment(0, p + 1);
-      }
-      if (i + 1 < ny && s.linked(p, p + row))
-      {
-        segment(1, p + row);
-      }
-    }
+    stretchSegmentsRow(c, i, rows[static_cast<std::size_t>(i)]);
   });
 
-  // The four arms of particle p; inverseLength 0 where the grid (or the cut
-  // specimen) has none.
-  auto arms = [&](int i, int j, std::size_t p, Arm& east, Arm& west, Arm& north, Arm& south) {
-    if (j + 1 < nx)
-    {
-      east = { segments[p].unit[0], segments[p].inverseLength[0], p + 1 };
-    }
-    if (j > 0)
-    {
-      west = { -1.0 * segments[p - 1].unit[0], segments[p - 1].inverseLength[0], p - 1 };
-    }
-    if (i + 1 < ny)
-    {
-      north = { segments[p].unit[1], segments[p].inverseLength[1], p + row };
-    }
-    if (i > 0)
-    {
-      south = { -1.0 * segments[p - row].unit[1], segments[p - row].inverseLength[1], p - row };
-    }
-  };
-
   // Pass 1: bending hinges and shear quadrants, each evaluated at its centre.
-  const bool structural =
-    bendWeft > 0.0 || bendWarp > 0.0 || shear > 0.0 || weftHysteresis || warpHysteresis || shearHysteresis;
-  CentreTerms* terms = structural ? out.centreTerms.data() : nullptr;
+  const bool structural = c.bendWeft > 0.0 || c.bendWarp > 0.0 || c.shear > 0.0 || c.weftHysteresis ||
+    c.warpHysteresis || c.shearHysteresis;
+  c.terms = structural ? out.centreTerms.data() : nullptr;
   if (structural)
   {
-    const bool start = hysteresis.start;
     parallelFor(0, ny, [&](long long rowIndex) {
-    const int i = static_cast<int>(rowIndex);
+      const int i = static_cast<int>(rowIndex);
       RowAccumulator& acc = rows[static_cast<std::size_t>(i)];
       for (int j = 0; j < nx; ++j)
       {
-        const std::size_t p = g.index(i, j);
-        // Built in place: a local copy would be zeroed and then copied, 336
-        // bytes twice per particle, which the profile showed as a hot spot.
-        CentreTerms& t = terms[p];
-        t = CentreTerms{};
-        Arm east, west, north, south;
-        arms(i, j, p, east, west, north, south);
-        // The term's share of the stiffness bound, for each of its particles
-        // (Gershgorin with the lightest of them: 1/m + 1/sqrt(m m') <= 2/m_min).
-        auto share = [&](double& slot, double bound, std::size_t a, std::size_t b) {
-          slot += 2.0 * bound * std::max(std::max(inverseMass[a], inverseMass[p]), inverseMass[b]);
-        };
-        const bool weftHinge =
-          (bendWeft > 0.0 || weftHysteresis) && west.inverseLength > 0.0 && east.inverseLength > 0.0;
-        const bool warpHinge =
-          (bendWarp > 0.0 || warpHysteresis) && south.inverseLength > 0.0 && north.inverseLength > 0.0;
-        double weftCurvature = 0.0, warpCurvature = 0.0;
-        // The four quadrants (CentreTerms order): their arms and shear angles, and
-        // from them the sheet normal the bending hysteresis needs, the normalised
-        // mean of the unit shearing normals e1 x e2 / |e1 x e2| (section 3.4, as
-        // AirResistance.h's surfaceNormal; |e1 x e2| = cos(phi) is at hand).
-        const Arm* quadrantArms[4][2] = { { &east, &north }, { &north, &west }, { &west, &south },
-          { &south, &east } };
-        ArmPair pairs[4];
-        ShearAngle angles[4];
-        bool present[4] = { false, false, false, false };
-        const bool shearing = shear > 0.0 || shearHysteresis;
-        const bool needsNormal = (weftHysteresis && weftHinge) || (warpHysteresis && warpHinge);
-        Vec3 normal;
-        if (shearing || needsNormal)
-        {
-          for (int k = 0; k < 4; ++k)
-          {
-            const Arm& a = *quadrantArms[k][0];
-            const Arm& b = *quadrantArms[k][1];
-            present[k] = a.inverseLength > 0.0 && b.inverseLength > 0.0;
-            if (present[k])
-            {
-              pairs[k] = armPair(a.unit, a.inverseLength, b.unit, b.inverseLength);
-              angles[k] = shearAngle(pairs[k]);
-              normal += angles[k].inverseSine * cross(pairs[k].e1, pairs[k].e2);
-            }
-          }
-          const double length = norm(normal);
-          normal = length > 1e-12 ? (1.0 / length) * normal : Vec3{};
-        }
-        if (needsNormal)
-        {
-          sheetNormalOut[p] = normal;
-        }
-        // One hinge (ends a and b around p): its elastic part and its loop, both
-        // on the same arms; forces into slots, stiffness into omegaSlot. A weft
-        // hinge stands for a strip of cloth sigma wide, half of that on the first
-        // and last row (like the particle masses); likewise a warp hinge on the
-        // first and last column.
-        auto hinge = [&](const Arm& a, const Arm& b, double widthShare, double rigidity, bool loop,
-                       double width, const BranchArray& branches, Vec3* slots, double& omegaSlot,
-                       double& curvature) {
-          const ArmPair pair = armPair(a.unit, a.inverseLength, b.unit, b.inverseLength);
-          if (rigidity > 0.0)
-          {
-            const HingeResponse h = hingeResponse(pair, widthShare * rigidity, sigma);
-            slots[0] += h.onFirst;
-            slots[1] += h.onSecond;
-            curvature = h.curvature;
-            acc.bendingEnergy += h.energy;
-            share(omegaSlot, h.stiffnessBound, a.end, b.end);
-          }
-          if (loop)
-          {
-            const double branch = branches.at(p, signedCurvature(pair, normal, sigma), kt, start);
-            // The hysteretic moment (2HB/2) s, scaled by the width share.
-            const double half = 0.5 * widthShare * width;
-            const HysteresisForces f = bendingHysteresisForces(pair, normal, half * branch,
-              2.0 * half * hysteresisSlope, sigma); // dM/dK <= 2 (2HB/2) / Kt
-            slots[0] += f.onFirst;
-            slots[1] += f.onSecond;
-            share(omegaSlot, f.stiffnessBound, a.end, b.end);
-          }
-        };
-        if (weftHinge)
-        {
-          hinge(west, east, (i == 0 || i == ny - 1) ? 0.5 : 1.0, bendWeft, weftHysteresis,
-            model.bendingHysteresisWeft, hysteresis.weft, t.weftHinge, t.weftOmegaSquared, weftCurvature);
-        }
-        if (warpHinge)
-        {
-          hinge(south, north, (j == 0 || j == nx - 1) ? 0.5 : 1.0, bendWarp, warpHysteresis,
-            model.bendingHysteresisWarp, hysteresis.warp, t.warpHinge, t.warpOmegaSquared, warpCurvature);
-        }
-        double angleSum = 0.0;
-        int quadrants = 0;
-        if (shearing)
-        {
-          for (int k = 0; k < 4; ++k)
-          {
-            if (!present[k])
-            {
-              continue;
-            }
-            const Arm& a = *quadrantArms[k][0];
-            const Arm& b = *quadrantArms[k][1];
-            const ArmPair& pair = pairs[k];
-            const ShearAngle& angle = angles[k];
-            const QuadrantResponse q = quadrantResponse(pair, angle, shear, sigma);
-            t.quadrant[k][0] = q.onFirst;
-            t.quadrant[k][1] = q.onSecond;
-            acc.shearEnergy += q.energy;
-            angleSum += std::abs(q.angle);
-            ++quadrants;
-            share(t.quadrantOmegaSquared[k], q.stiffnessBound, a.end, b.end);
-            if (shearHysteresis)
-            {
-              const double branch = hysteresis.quadrant.at(4 * p + static_cast<std::size_t>(k), angle.phi, phit, start);
-              const ShearHysteresisForces h =
-                shearHysteresisForces(pair, angle, halfShearWidth * branch, shearSlope, sigma);
-              t.quadrant[k][0] += h.onFirst;
-              t.quadrant[k][1] += h.onSecond;
-              share(t.quadrantOmegaSquared[k], h.stiffnessBound, a.end, b.end);
-            }
-          }
-        }
-        shearAngleOut[p] = quadrants > 0 ? angleSum / quadrants : 0.0;
-        weftCurvatureOut[p] = weftCurvature;
-        warpCurvatureOut[p] = warpCurvature;
+        centreTermsAt(c, i, j, acc);
       }
     });
   }
@@ -357,142 +699,13 @@ ForceSummary assemble(const ClothState& s, const ModelParameters& model, double 
     RowAccumulator acc = rows[static_cast<std::size_t>(i)]; // passes 0 and 1
     for (int j = 0; j < nx; ++j)
     {
-      const std::size_t p = g.index(i, j);
-      const Vec3 pos{ px[p], py[p], pz[p] };
-      const Vec3 vel{ vx[p], vy[p], vz[p] };
-      const double mp = m[p];
-      const double inverseMp = inverseMass[p];
-      Vec3 force = mp * gravity - (mp * model.viscousDamping) * vel;
-      double omegaSquared = 0.0;
-      double strain = -1.0;
-      Arm east, west, north, south;
-      arms(i, j, p, east, west, north, south);
-
-      // Segment k of particle owner, seen from p along arm (unit vector from p).
-      auto segment = [&](const Arm& arm, std::size_t owner, int k) {
-        const SegmentTerms& t = segments[owner];
-        force += t.tension[k] * arm.unit;
-        strain = std::max(strain, t.strain[k]);
-        omegaSquared += t.stiffness[k] * (inverseMp + rootInverseMass[p] * rootInverseMass[arm.end]);
-      };
-      const bool hasEast = east.inverseLength > 0.0, hasWest = west.inverseLength > 0.0;
-      const bool hasNorth = north.inverseLength > 0.0, hasSouth = south.inverseLength > 0.0;
-      if (hasEast)
-      {
-        segment(east, p, 0);
-      }
-      if (hasWest)
-      {
-        segment(west, p - 1, 0);
-      }
-      if (hasNorth)
-      {
-        segment(north, p, 1);
-      }
-      if (hasSouth)
-      {
-        segment(south, p - row, 1);
-      }
-
-      if (terms)
-      {
-        // Own hinges and quadrants: the centre takes minus the forces on the ends.
-        const CentreTerms& own = terms[p];
-        Vec3 reaction = own.weftHinge[0] + own.weftHinge[1] + own.warpHinge[0] + own.warpHinge[1];
-        for (const auto& q : own.quadrant)
-        {
-          reaction += q[0] + q[1];
-        }
-        force -= reaction;
-        omegaSquared += own.totalOmegaSquared();
-        // Neighbours' terms with p as an arm end (see CentreTerms for the slots),
-        // with the stiffness shares of exactly those terms.
-        if (hasEast)
-        {
-          const CentreTerms& t = terms[p + 1]; // p is its west end
-          force += t.weftHinge[0] + t.quadrant[1][1] + t.quadrant[2][0];
-          omegaSquared += t.weftOmegaSquared + t.quadrantOmegaSquared[1] + t.quadrantOmegaSquared[2];
-        }
-        if (hasWest)
-        {
-          const CentreTerms& t = terms[p - 1]; // p is its east end
-          force += t.weftHinge[1] + t.quadrant[0][0] + t.quadrant[3][1];
-          omegaSquared += t.weftOmegaSquared + t.quadrantOmegaSquared[0] + t.quadrantOmegaSquared[3];
-        }
-        if (hasNorth)
-        {
-          const CentreTerms& t = terms[p + row]; // p is its south end
-          force += t.warpHinge[0] + t.quadrant[2][1] + t.quadrant[3][0];
-          omegaSquared += t.warpOmegaSquared + t.quadrantOmegaSquared[2] + t.quadrantOmegaSquared[3];
-        }
-        if (hasSouth)
-        {
-          const CentreTerms& t = terms[p - row]; // p is its north end
-          force += t.warpHinge[1] + t.quadrant[0][1] + t.quadrant[1][0];
-          omegaSquared += t.warpOmegaSquared + t.quadrantOmegaSquared[0] + t.quadrantOmegaSquared[1];
-        }
-      }
-
-      if (c3 > 0.0)
-      {
-        const Vec3 normal = surfaceNormal(hasEast ? &east.unit : nullptr, hasWest ? &west.unit : nullptr,
-          hasNorth ? &north.unit : nullptr, hasSouth ? &south.unit : nullptr);
-        const Vec3 relativeWind = wind - vel;
-        force += airForce(c3, mp * inverseDensity, normal, relativeWind);
-        if (!pinned[p])
-        {
-          acc.airSpeedMax = std::max(acc.airSpeedMax, norm(relativeWind));
-        }
-      }
-
-      fx[p] = force.x;
-      fy[p] = force.y;
-      fz[p] = force.z;
-      strainOut[p] = strain;
-      acc.strainMax = std::max(acc.strainMax, strain);
-      acc.gravityEnergy -= mp * dot(gravity, pos);
-      acc.finite = acc.finite && isFinite(force) && isFinite(pos) && isFinite(vel);
-      if (!pinned[p])
-      {
-        const double speedSquared = dot(vel, vel);
-        acc.kineticEnergy += 0.5 * mp * speedSquared;
-        acc.speedMax = std::max(acc.speedMax, std::sqrt(speedSquared));
-        acc.omegaSquaredMax = std::max(acc.omegaSquaredMax, omegaSquared);
-      }
+      gatherParticle(c, i, j, acc);
     }
     rows[static_cast<std::size_t>(i)] = acc;
   });
 
-  ForceSummary summary;
-  summary.strainMax = -1.0;
-  for (const RowAccumulator& r : rows)
-  {
-    summary.omegaSquaredMax = std::max(summary.omegaSquaredMax, r.omegaSquaredMax);
-    summary.speedMax = std::max(summary.speedMax, r.speedMax);
-    // |d(|n.U| U)/dU| <= 2 |U| and area / mass = 1 / w for every particle.
-    summary.dampingRateMax = std::max(
-      summary.dampingRateMax, 2.0 * c3 * r.airSpeedMax * inverseDensity + model.viscousDamping);
-    summary.strainMax = std::max(summary.strainMax, r.strainMax);
-    summary.stretchEnergy += r.stretchEnergy;
-    summary.bendingEnergy += r.bendingEnergy;
-    summary.shearEnergy += r.shearEnergy;
-    summary.gravityEnergy += r.gravityEnergy;
-    summary.kineticEnergy += r.kineticEnergy;
-    summary.finite = summary.finite && r.finite;
-  }
-  if (model.contact.selfCollision)
-  {
-    const SelfRepulsion repulsion =
-      addSelfRepulsion(s, model, predictionStep, summary.speedMax, out.self, out.fx, out.fy, out.fz);
-    summary.repulsionEnergy = repulsion.energy;
-    summary.omegaSquaredMax = std::max(summary.omegaSquaredMax, repulsion.omegaSquaredMax);
-  }
-  else
-  {
-    out.self.pairs = 0;
-    out.self.start.clear();
-    out.self.stiffness.clear();
-  }
+  ForceSummary summary = sumRows(c, rows);
+  selfCollision(c, out, summary);
   summary.finite = summary.finite && std::isfinite(summary.omegaSquaredMax) &&
     std::isfinite(summary.stretchEnergy) && std::isfinite(summary.bendingEnergy) &&
     std::isfinite(summary.shearEnergy) && std::isfinite(summary.repulsionEnergy);

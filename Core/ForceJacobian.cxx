@@ -163,217 +163,331 @@ ArmEndBlocks bendingHysteresisJacobian(
   return b;
 }
 
+namespace
+{
+
+/// What the terms read and where they write, fetched once per assembly.
+struct JacobianAssembly
+{
+  const ClothState& s;
+  const ModelParameters& model;
+  const ForceField& forces;
+  const BlockWriter stiffness;
+  const BlockWriter damping;
+  const bool exact;
+  const ClothGrid& g;
+  const int nx;
+  const int ny;
+  const double sigma;
+  const std::size_t row;
+  const SegmentTerms* segments;
+  const double bendWeft;
+  const double bendWarp;
+  const bool weftHysteresis;
+  const bool warpHysteresis;
+  const double kt;
+  const double shear;
+  const bool shearHysteresis;
+  const double halfShearWidth;
+  const double phit;
+  const double inverseDensity;
+
+  JacobianAssembly(const ClothState& state, const ModelParameters& parameters, const ForceField& forceField,
+    JacobianForm form, ForceJacobian& out)
+    : s(state)
+    , model(parameters)
+    , forces(forceField)
+    , stiffness{ out, out.stiffness.valuePtr() }
+    , damping{ out, out.damping.valuePtr() }
+    , exact(form == JacobianForm::Exact)
+    , g(s.grid)
+    , nx(g.nx)
+    , ny(g.ny)
+    , sigma(g.spacing)
+    , row(static_cast<std::size_t>(nx))
+    , segments(forces.segments.data())
+    , bendWeft(model.bendingRigidityWeft)
+    , bendWarp(model.bendingRigidityWarp)
+    , weftHysteresis(model.bendingHysteresisWeft > 0.0 && s.weftBranch.size() == s.size())
+    , warpHysteresis(model.bendingHysteresisWarp > 0.0 && s.warpBranch.size() == s.size())
+    , kt(model.bendingHysteresisTransition)
+    , shear(model.shearRigidity)
+    , shearHysteresis(model.shearHysteresis > 0.0 && s.quadrantBranch.size() == 4 * s.size())
+    , halfShearWidth(0.5 * model.shearHysteresis)
+    , phit(model.shearHysteresisTransition)
+    , inverseDensity(1.0 / model.arealDensity)
+  {
+  }
+
+  Vector3d velocity(std::size_t p) const { return Vector3d(s.vx[p], s.vy[p], s.vz[p]); }
+};
+
+/// An arm of the centre (as in the force assembly): unit vector and inverse
+/// length, 0 where there is none.
+struct ArmData
+{
+  Vec3 unit;
+  double inverseLength = 0.0;
+};
+
+/// The particle the terms are centred on: its neighbours as term members and
+/// its four arms.
+struct Centre
+{
+  int i, j;
+  std::size_t p;
+  Member centre, east, west, north, south;
+  ArmData eastArm, westArm, northArm, southArm;
+};
+
+Centre centreAt(const JacobianAssembly& c, int i, int j)
+{
+  const std::size_t p = c.g.index(i, j);
+  const std::size_t row = c.row;
+  const SegmentTerms* segments = c.segments;
+  const SegmentTerms& own = segments[p];
+  Centre o{ i, j, p, { p, 0, 0 }, { p + 1, 0, 1 }, { p - 1, 0, -1 }, { p + row, 1, 0 }, { p - row, -1, 0 }, {}, {},
+    {}, {} };
+  if (j + 1 < c.nx)
+  {
+    o.eastArm = { own.unit[0], own.inverseLength[0] };
+  }
+  if (j > 0)
+  {
+    o.westArm = { -1.0 * segments[p - 1].unit[0], segments[p - 1].inverseLength[0] };
+  }
+  if (i + 1 < c.ny)
+  {
+    o.northArm = { own.unit[1], own.inverseLength[1] };
+  }
+  if (i > 0)
+  {
+    o.southArm = { -1.0 * segments[p - row].unit[1], segments[p - row].inverseLength[1] };
+  }
+  return o;
+}
+
+/// Stretch segments east (k = 0) and north (k = 1) of p, with their damping.
+void stretchSegments(const JacobianAssembly& c, std::size_t p)
+{
+  const SegmentTerms& own = c.segments[p];
+  const bool exact = c.exact;
+  for (int k = 0; k < 2; ++k)
+  {
+    const bool present = own.inverseLength[k] > 0.0; // absent at the edges and outside a cut specimen
+    if (!present)
+    {
+      continue;
+    }
+    const std::size_t q = k == 0 ? p + 1 : p + c.row;
+    const Vector3d u = toEigen(own.unit[k]);
+    const double inverseLength = own.inverseLength[k];
+    const SegmentResponse elastic = stretchResponse(1.0 / inverseLength, c.sigma, c.model.c0);
+    const double dampingCoefficient = stretchDampingForce(c.model.stretchDamping, c.s.mass[p], c.s.mass[q], 1.0);
+    const Mat3 axial = u * u.transpose();
+    const Mat3 transverse = inverseLength * across(u);
+    const double tension = own.tension[k]; // elastic + damping
+    Mat3 m = elastic.stiffness * axial + (exact ? tension : std::max(tension, 0.0)) * transverse;
+    if (exact)
+    {
+      // The damping tension's change with the direction of the segment.
+      m += dampingCoefficient * u * (transverse * (c.velocity(q) - c.velocity(p))).transpose();
+    }
+    addPairTerm(c.stiffness, p, q, k == 0 ? 0 : 1, k == 0 ? 1 : 0, m);
+    addPairTerm(c.damping, p, q, k == 0 ? 0 : 1, k == 0 ? 1 : 0, dampingCoefficient * axial);
+  }
+}
+
+/// One family of bending hinges (weft or warp).
+struct HingeFamily
+{
+  double rigidity;                      // elastic bending rigidity (model.bendingRigidity*)
+  bool loop;                            // with hysteresis
+  double width;                         // the loop's width 2HB (model.bendingHysteresis*)
+  const std::vector<double>& branches; // its hysteresis branches (ClothState)
+};
+
+/// One bending hinge a-centre-b on the arms first (to a) and second (to b).
+void bendingHinge(const JacobianAssembly& c, const Centre& o, const ArmData& first, const Member& a,
+  const ArmData& second, const Member& b, double widthShare, const HingeFamily& family)
+{
+  const std::size_t p = o.p;
+  const bool exact = c.exact;
+  const Arms arms(first.unit, first.inverseLength, second.unit, second.inverseLength);
+  ArmEndBlocks j;
+  const double bend = widthShare * family.rigidity;
+  if (bend > 0.0)
+  {
+    addScaled(j, -bend, exact ? cosineHessian(arms) : bendVectorGaussNewton(arms));
+  }
+  if (family.loop)
+  {
+    const double half = 0.5 * widthShare * family.width; // 2HB/2 on this hinge's width, N m / m
+    const std::vector<double>& branches = family.branches;
+    const Vec3& normal = c.forces.sheetNormal[p];
+    if (exact)
+    {
+      const ArmEndBlocks h = bendingHysteresisJacobian(
+        first.unit, first.inverseLength, second.unit, second.inverseLength, normal, half * branches[p], c.sigma);
+      addScaled(j, 1.0, h);
+    }
+    else
+    {
+      // sigma^2 dM/dK grad K grad K^T with grad K = (P1 n / l1, P2 n / l2) / sigma.
+      const Vector3d nv = toEigen(normal);
+      const Vector3d k1 = first.inverseLength * (arms.across1 * nv);
+      const Vector3d k2 = second.inverseLength * (arms.across2 * nv);
+      const double d = rateSign(k1, k2, c.velocity(a.index), c.velocity(p), c.velocity(b.index));
+      addScaled(j, -half * branchTangent(branches[p], d, c.kt), outer(k1, k2));
+    }
+  }
+  addArmTerm(c.stiffness, a, o.centre, b, j);
+}
+
+/// Bending hinges: west-centre-east (weft) and south-centre-north (warp).
+void bendingHinges(const JacobianAssembly& c, const Centre& o)
+{
+  const ModelParameters& model = c.model;
+  if ((c.bendWeft > 0.0 || c.weftHysteresis) && o.westArm.inverseLength > 0.0 && o.eastArm.inverseLength > 0.0)
+  {
+    const HingeFamily weft{ c.bendWeft, c.weftHysteresis, model.bendingHysteresisWeft, c.s.weftBranch };
+    bendingHinge(c, o, o.westArm, o.west, o.eastArm, o.east, (o.i == 0 || o.i == c.ny - 1) ? 0.5 : 1.0, weft);
+  }
+  if ((c.bendWarp > 0.0 || c.warpHysteresis) && o.southArm.inverseLength > 0.0 && o.northArm.inverseLength > 0.0)
+  {
+    const HingeFamily warp{ c.bendWarp, c.warpHysteresis, model.bendingHysteresisWarp, c.s.warpBranch };
+    bendingHinge(c, o, o.southArm, o.south, o.northArm, o.north, (o.j == 0 || o.j == c.nx - 1) ? 0.5 : 1.0, warp);
+  }
+}
+
+/// Shear quadrant k of the centre (ends a, b on the arms first, second), whose
+/// elastic energy is U = scale phi^2 / 2.
+void shearQuadrant(const JacobianAssembly& c, const Centre& o, int k, const ArmData& first, const Member& a,
+  const ArmData& second, const Member& b, double scale)
+{
+  const std::size_t p = o.p;
+  const bool exact = c.exact;
+  const double sigma = c.sigma;
+  const Arms arms(first.unit, first.inverseLength, second.unit, second.inverseLength);
+  const ShearAngle angle = shearAngle(armPair(first.unit, first.inverseLength, second.unit, second.inverseLength));
+  // phi = asin(c): phi' = 1 / cos(phi), phi'' = c / cos(phi)^3.
+  const double dPhi = angle.inverseSine;
+  const double d2Phi = angle.cosine * dPhi * dPhi * dPhi;
+  // Generalized force on phi (N m): the elastic scale phi, plus the
+  // hysteretic (sigma^2 / 4) tauh; and its stiffness in phi (N m / rad).
+  double generalized = scale * angle.phi;
+  double stiffnessInPhi = scale;
+  if (c.shearHysteresis)
+  {
+    const double branch = c.s.quadrantBranch[4 * p + static_cast<std::size_t>(k)];
+    const double quarterCell = 0.25 * sigma * sigma;
+    generalized += quarterCell * c.halfShearWidth * branch;
+    if (!exact)
+    {
+      const double d = rateSign(arms.g1, arms.g2, c.velocity(a.index), c.velocity(p), c.velocity(b.index));
+      stiffnessInPhi += quarterCell * c.halfShearWidth * branchTangent(branch, d, c.phit);
+    }
+  }
+  ArmEndBlocks j;
+  if (exact)
+  {
+    // F = -Q dphi/dx: dF/dx = -(dQ/dphi phi'^2 + Q phi'') grad c grad c^T - Q phi' Hess c,
+    // where only the elastic part of Q changes with phi (the branch is held).
+    addScaled(j, -(scale * dPhi * dPhi + generalized * d2Phi), outer(arms.g1, arms.g2));
+    addScaled(j, -generalized * dPhi, cosineHessian(arms));
+  }
+  else
+  {
+    addScaled(j, -stiffnessInPhi * dPhi * dPhi, outer(arms.g1, arms.g2));
+  }
+  addArmTerm(c.stiffness, a, o.centre, b, j);
+}
+
+/// Shear quadrants, in the CentreTerms order.
+void shearQuadrants(const JacobianAssembly& c, const Centre& o)
+{
+  const ArmData* quadrantArms[4][2] = { { &o.eastArm, &o.northArm }, { &o.northArm, &o.westArm },
+    { &o.westArm, &o.southArm }, { &o.southArm, &o.eastArm } };
+  const Member* quadrantEnds[4][2] = { { &o.east, &o.north }, { &o.north, &o.west }, { &o.west, &o.south },
+    { &o.south, &o.east } };
+  const double scale = 0.25 * c.shear * c.sigma * c.sigma; // U = scale phi^2 / 2
+  for (int k = 0; k < 4; ++k)
+  {
+    const ArmData& first = *quadrantArms[k][0];
+    const ArmData& second = *quadrantArms[k][1];
+    if (!(first.inverseLength > 0.0 && second.inverseLength > 0.0))
+    {
+      continue;
+    }
+    shearQuadrant(c, o, k, first, *quadrantEnds[k][0], second, *quadrantEnds[k][1], scale);
+  }
+}
+
+/// Velocity-proportional forces on p alone: viscous damping and air drag.
+void viscousAndAirDrag(const JacobianAssembly& c, const Centre& o)
+{
+  const ModelParameters& model = c.model;
+  const std::size_t p = o.p;
+  const double mp = c.s.mass[p];
+  Mat3 drag = (-model.viscousDamping * mp) * Mat3::Identity();
+  if (model.c3 > 0.0)
+  {
+    const Vec3 normal = surfaceNormal(o.eastArm.inverseLength > 0.0 ? &o.eastArm.unit : nullptr,
+      o.westArm.inverseLength > 0.0 ? &o.westArm.unit : nullptr,
+      o.northArm.inverseLength > 0.0 ? &o.northArm.unit : nullptr,
+      o.southArm.inverseLength > 0.0 ? &o.southArm.unit : nullptr);
+    const Vector3d n = toEigen(normal);
+    const Vector3d relativeWind = toEigen(model.wind) - c.velocity(p);
+    const double area = mp * c.inverseDensity;
+    const double normalWind = n.dot(relativeWind);
+    // F = C3 a |n.U| U, U = wind - v: dF/dv = -C3 a (|n.U| I + sign(n.U) U n^T).
+    drag -= (model.c3 * area * std::abs(normalWind)) * Mat3::Identity();
+    if (c.exact && normalWind != 0.0)
+    {
+      drag -= (model.c3 * area * (normalWind > 0.0 ? 1.0 : -1.0)) * relativeWind * n.transpose();
+    }
+  }
+  c.damping.add(p, 0, 0, drag);
+}
+
+/// Self-collision (Definite only): R'' n n^T of each touching pair on p's
+/// own block, the partner held. The pairs are outside the stencil; holding
+/// the partner keeps the matrix definite and the repulsion implicit.
+void selfRepulsionBlock(const JacobianAssembly& c, std::size_t p)
+{
+  if (!c.exact && c.forces.self.stiffness.size() == c.s.size())
+  {
+    const auto& k = c.forces.self.stiffness[p];
+    Mat3 repulsion;
+    repulsion << k[0], k[3], k[4], k[3], k[1], k[5], k[4], k[5], k[2];
+    c.stiffness.add(p, 0, 0, -repulsion);
+  }
+}
+
+/// Every term centred on particle (i, j), added to the rows of its particles.
+void termsCentredOn(const JacobianAssembly& c, int i, int j)
+{
+  const Centre o = centreAt(c, i, j);
+  stretchSegments(c, o.p);
+  bendingHinges(c, o);
+  if (c.shear > 0.0 || c.shearHysteresis)
+  {
+    shearQuadrants(c, o);
+  }
+  viscousAndAirDrag(c, o);
+  selfRepulsionBlock(c, o.p);
+}
+
+} // namespace
+
 void assembleForceJacobian(const ClothState& s, const ModelParameters& model, const ForceField& forces,
   JacobianForm form, ForceJacobian& out)
 {
   prepareJacobianPattern(s.grid, out);
   std::fill(out.stiffness.valuePtr(), out.stiffness.valuePtr() + out.stiffness.nonZeros(), 0.0);
   std::fill(out.damping.valuePtr(), out.damping.valuePtr() + out.damping.nonZeros(), 0.0);
-  const BlockWriter stiffness{ out, out.stiffness.valuePtr() };
-  const BlockWriter damping{ out, out.damping.valuePtr() };
-  const bool exact = form == JacobianForm::Exact;
-
-  const ClothGrid& g = s.grid;
-  const int nx = g.nx, ny = g.ny;
-  const double sigma = g.spacing;
-  const std::size_t row = static_cast<std::size_t>(nx);
-  const SegmentTerms* segments = forces.segments.data();
-  auto velocity = [&](std::size_t p) { return Vector3d(s.vx[p], s.vy[p], s.vz[p]); };
-
-  const double bendWeft = model.bendingRigidityWeft;
-  const double bendWarp = model.bendingRigidityWarp;
-  const bool weftHysteresis = model.bendingHysteresisWeft > 0.0 && s.weftBranch.size() == s.size();
-  const bool warpHysteresis = model.bendingHysteresisWarp > 0.0 && s.warpBranch.size() == s.size();
-  const double kt = model.bendingHysteresisTransition;
-  const double shear = model.shearRigidity;
-  const bool shearHysteresis = model.shearHysteresis > 0.0 && s.quadrantBranch.size() == 4 * s.size();
-  const double halfShearWidth = 0.5 * model.shearHysteresis;
-  const double phit = model.shearHysteresisTransition;
-  const double inverseDensity = 1.0 / model.arealDensity;
-
-  auto centredOn = [&](int i, int j) {
-    const std::size_t p = g.index(i, j);
-    const Member centre{ p, 0, 0 };
-    const Member east{ p + 1, 0, 1 }, west{ p - 1, 0, -1 }, north{ p + row, 1, 0 }, south{ p - row, -1, 0 };
-    const SegmentTerms& own = segments[p];
-
-    // Stretch segments east (k = 0) and north (k = 1) of p, with their damping.
-    for (int k = 0; k < 2; ++k)
-    {
-      const bool present = own.inverseLength[k] > 0.0; // absent at the edges and outside a cut specimen
-      if (!present)
-      {
-        continue;
-      }
-      const std::size_t q = k == 0 ? p + 1 : p + row;
-      const Vector3d u = toEigen(own.unit[k]);
-      const double inverseLength = own.inverseLength[k];
-      const SegmentResponse elastic = stretchResponse(1.0 / inverseLength, sigma, model.c0);
-      const double dampingCoefficient = stretchDampingForce(model.stretchDamping, s.mass[p], s.mass[q], 1.0);
-      const Mat3 axial = u * u.transpose();
-      const Mat3 transverse = inverseLength * across(u);
-      const double tension = own.tension[k]; // elastic + damping
-      Mat3 c = elastic.stiffness * axial + (exact ? tension : std::max(tension, 0.0)) * transverse;
-      if (exact)
-      {
-        // The damping tension's change with the direction of the segment.
-        c += dampingCoefficient * u * (transverse * (velocity(q) - velocity(p))).transpose();
-      }
-      addPairTerm(stiffness, p, q, k == 0 ? 0 : 1, k == 0 ? 1 : 0, c);
-      addPairTerm(damping, p, q, k == 0 ? 0 : 1, k == 0 ? 1 : 0, dampingCoefficient * axial);
-    }
-
-    // Arms of p (as in the force assembly): unit vectors and inverse lengths.
-    struct ArmData
-    {
-      Vec3 unit;
-      double inverseLength = 0.0;
-    } e, w, nn, so;
-    if (j + 1 < nx)
-    {
-      e = { own.unit[0], own.inverseLength[0] };
-    }
-    if (j > 0)
-    {
-      w = { -1.0 * segments[p - 1].unit[0], segments[p - 1].inverseLength[0] };
-    }
-    if (i + 1 < ny)
-    {
-      nn = { own.unit[1], own.inverseLength[1] };
-    }
-    if (i > 0)
-    {
-      so = { -1.0 * segments[p - row].unit[1], segments[p - row].inverseLength[1] };
-    }
-
-    // Bending hinges: west-centre-east (weft) and south-centre-north (warp).
-    auto hinge = [&](const ArmData& first, const Member& a, const ArmData& second, const Member& b,
-                   double widthShare, double rigidity, bool loop, double width, const std::vector<double>& branches) {
-      const Arms arms(first.unit, first.inverseLength, second.unit, second.inverseLength);
-      ArmEndBlocks j;
-      const double bend = widthShare * rigidity;
-      if (bend > 0.0)
-      {
-        addScaled(j, -bend, exact ? cosineHessian(arms) : bendVectorGaussNewton(arms));
-      }
-      if (loop)
-      {
-        const double half = 0.5 * widthShare * width; // 2HB/2 on this hinge's width, N m / m
-        const Vec3& normal = forces.sheetNormal[p];
-        if (exact)
-        {
-          const ArmEndBlocks h = bendingHysteresisJacobian(
-            first.unit, first.inverseLength, second.unit, second.inverseLength, normal, half * branches[p], sigma);
-          addScaled(j, 1.0, h);
-        }
-        else
-        {
-          // sigma^2 dM/dK grad K grad K^T with grad K = (P1 n / l1, P2 n / l2) / sigma.
-          const Vector3d nv = toEigen(normal);
-          const Vector3d k1 = first.inverseLength * (arms.across1 * nv);
-          const Vector3d k2 = second.inverseLength * (arms.across2 * nv);
-          const double d = rateSign(k1, k2, velocity(a.index), velocity(p), velocity(b.index));
-          addScaled(j, -half * branchTangent(branches[p], d, kt), outer(k1, k2));
-        }
-      }
-      addArmTerm(stiffness, a, centre, b, j);
-    };
-    if ((bendWeft > 0.0 || weftHysteresis) && w.inverseLength > 0.0 && e.inverseLength > 0.0)
-    {
-      hinge(w, west, e, east, (i == 0 || i == ny - 1) ? 0.5 : 1.0, bendWeft, weftHysteresis,
-        model.bendingHysteresisWeft, s.weftBranch);
-    }
-    if ((bendWarp > 0.0 || warpHysteresis) && so.inverseLength > 0.0 && nn.inverseLength > 0.0)
-    {
-      hinge(so, south, nn, north, (j == 0 || j == nx - 1) ? 0.5 : 1.0, bendWarp, warpHysteresis,
-        model.bendingHysteresisWarp, s.warpBranch);
-    }
-
-    // Shear quadrants, in the CentreTerms order.
-    if (shear > 0.0 || shearHysteresis)
-    {
-      const ArmData* quadrantArms[4][2] = { { &e, &nn }, { &nn, &w }, { &w, &so }, { &so, &e } };
-      const Member* quadrantEnds[4][2] = { { &east, &north }, { &north, &west }, { &west, &south },
-        { &south, &east } };
-      const double scale = 0.25 * shear * sigma * sigma; // U = scale phi^2 / 2
-      for (int k = 0; k < 4; ++k)
-      {
-        const ArmData& first = *quadrantArms[k][0];
-        const ArmData& second = *quadrantArms[k][1];
-        if (!(first.inverseLength > 0.0 && second.inverseLength > 0.0))
-        {
-          continue;
-        }
-        const Arms arms(first.unit, first.inverseLength, second.unit, second.inverseLength);
-        const ShearAngle angle =
-          shearAngle(armPair(first.unit, first.inverseLength, second.unit, second.inverseLength));
-        // phi = asin(c): phi' = 1 / cos(phi), phi'' = c / cos(phi)^3.
-        const double dPhi = angle.inverseSine;
-        const double d2Phi = angle.cosine * dPhi * dPhi * dPhi;
-        // Generalized force on phi (N m): the elastic scale phi, plus the
-        // hysteretic (sigma^2 / 4) tauh; and its stiffness in phi (N m / rad).
-        double generalized = scale * angle.phi;
-        double stiffnessInPhi = scale;
-        if (shearHysteresis)
-        {
-          const double branch = s.quadrantBranch[4 * p + static_cast<std::size_t>(k)];
-          const double quarterCell = 0.25 * sigma * sigma;
-          generalized += quarterCell * halfShearWidth * branch;
-          if (!exact)
-          {
-            const double d = rateSign(
-              arms.g1, arms.g2, velocity(quadrantEnds[k][0]->index), velocity(p), velocity(quadrantEnds[k][1]->index));
-            stiffnessInPhi += quarterCell * halfShearWidth * branchTangent(branch, d, phit);
-          }
-        }
-        ArmEndBlocks j;
-        if (exact)
-        {
-          // F = -Q dphi/dx: dF/dx = -(dQ/dphi phi'^2 + Q phi'') grad c grad c^T - Q phi' Hess c,
-          // where only the elastic part of Q changes with phi (the branch is held).
-          addScaled(j, -(scale * dPhi * dPhi + generalized * d2Phi), outer(arms.g1, arms.g2));
-          addScaled(j, -generalized * dPhi, cosineHessian(arms));
-        }
-        else
-        {
-          addScaled(j, -stiffnessInPhi * dPhi * dPhi, outer(arms.g1, arms.g2));
-        }
-        addArmTerm(stiffness, *quadrantEnds[k][0], centre, *quadrantEnds[k][1], j);
-      }
-    }
-
-    // Velocity-proportional forces on p alone: viscous damping and air drag.
-    const double mp = s.mass[p];
-    Mat3 drag = (-model.viscousDamping * mp) * Mat3::Identity();
-    if (model.c3 > 0.0)
-    {
-      const Vec3 normal = surfaceNormal(e.inverseLength > 0.0 ? &e.unit : nullptr,
-        w.inverseLength > 0.0 ? &w.unit : nullptr, nn.inverseLength > 0.0 ? &nn.unit : nullptr,
-        so.inverseLength > 0.0 ? &so.unit : nullptr);
-      const Vector3d n = toEigen(normal);
-      const Vector3d relativeWind = toEigen(model.wind) - velocity(p);
-      const double area = mp * inverseDensity;
-      const double normalWind = n.dot(relativeWind);
-      // F = C3 a |n.U| U, U = wind - v: dF/dv = -C3 a (|n.U| I + sign(n.U) U n^T).
-      drag -= (model.c3 * area * std::abs(normalWind)) * Mat3::Identity();
-      if (exact && normalWind != 0.0)
-      {
-        drag -= (model.c3 * area * (normalWind > 0.0 ? 1.0 : -1.0)) * relativeWind * n.transpose();
-      }
-    }
-    damping.add(p, 0, 0, drag);
-
-    // Self-collision (Definite only): R'' n n^T of each touching pair on p's
-    // own block, the partner held. The pairs are outside the stencil; holding
-    // the partner keeps the matrix definite and the repulsion implicit.
-    if (!exact && forces.self.stiffness.size() == s.size())
-    {
-      const auto& k = forces.self.stiffness[p];
-      Mat3 repulsion;
-      repulsion << k[0], k[3], k[4], k[3], k[1], k[5], k[4], k[5], k[2];
-      stiffness.add(p, 0, 0, -repulsion);
-    }
-  };
+  const JacobianAssembly c(s, model, forces, form, out);
+  const int nx = c.nx, ny = c.ny;
 
   for (int colour = 0; colour < 3; ++colour)
   {
@@ -382,7 +496,7 @@ void assembleForceJacobian(const ClothState& s, const ModelParameters& model, co
       const int i = colour + 3 * static_cast<int>(k);
       for (int j = 0; j < nx; ++j)
       {
-        centredOn(i, j);
+        termsCentredOn(c, i, j);
       }
     });
   }
