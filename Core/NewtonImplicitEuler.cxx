@@ -156,13 +156,66 @@ LineSearch searchAlong(ClothState& s, NewtonWorkspace& ws, double energy, double
   return search;
 }
 
+/// The first iterate and E there (with its gradient in ws): the extrapolated
+/// guess, or where that is outside the potential's domain the start positions
+/// moved with any obstacle surface they rest on (which is on their side
+/// there). +infinity when neither is in the domain.
+double startIterate(ClothState& s, NewtonWorkspace& ws, const ModelParameters& model, double h)
+{
+  firstGuess(s, ws, model, h);
+  const double energy = ws.potential.evaluate(s, &ws.gradient);
+  if (std::isfinite(energy))
+  {
+    return energy;
+  }
+  const std::vector<Vec3>& carried = ws.potential.carriedStart();
+  for (std::size_t p = 0; p < s.size(); ++p)
+  {
+    s.x[p] = carried[p].x;
+    s.y[p] = carried[p].y;
+    s.z[p] = carried[p].z;
+  }
+  return ws.potential.evaluate(s, &ws.gradient);
+}
+
+/// H d = -grad E by multigrid-preconditioned CG, into ws.direction.
+SolveReport solveNewtonDirection(NewtonWorkspace& ws, const ClothState& s, const StepControl& control)
+{
+  ws.potential.assembleHessian(s, ws.hessian);
+  ws.multigrid.setup(ws.hessian, ws.potential.fixed());
+  ws.direction = paddedZero(ws.potential.grid());
+  const Eigen::VectorXd rhs = -ws.gradient;
+  return preconditionedConjugateGradient(
+    [&](const Eigen::VectorXd& p, Eigen::VectorXd& out) { ws.hessian.multiply(p, out); },
+    [&](const Eigen::VectorXd& r, Eigen::VectorXd& out) { ws.multigrid.apply(r, out); }, rhs, ws.direction,
+    control.newtonSolverTolerance, control.solverMaxIterations);
+}
+
+/// v1 = (x1 - x0) / h; the change of v is kept as the next step's first guess.
+void acceptStep(ClothState& s, NewtonWorkspace& ws, const std::vector<double>& x0, const std::vector<double>& y0,
+  const std::vector<double>& z0, double h)
+{
+  const std::size_t n = s.size();
+  ws.lastVelocityChange.resize(n);
+  parallelFor(0, static_cast<long long>(n), [&](long long q) {
+    const std::size_t p = static_cast<std::size_t>(q);
+    const bool free = !s.pinned[p];
+    const Vec3 v1 = free ? (1.0 / h) * Vec3{ s.x[p] - x0[p], s.y[p] - y0[p], s.z[p] - z0[p] } : Vec3{};
+    ws.lastVelocityChange[p] = v1 - Vec3{ s.vx[p], s.vy[p], s.vz[p] };
+    s.vx[p] = v1.x;
+    s.vy[p] = v1.y;
+    s.vz[p] = v1.z;
+  }, ParticleGrain);
+  ws.lastStep = h;
+  ws.contactForce = ws.potential.obstacleSupport();
+}
+
 } // namespace
 
 NewtonReport newtonImplicitEulerStep(ClothState& s, const ForceField& forces, const ModelParameters& model,
   const StepControl& control, const ObstacleSet& obstacles, double h, NewtonWorkspace& ws)
 {
   NewtonReport report;
-  const std::size_t n = s.size();
   const std::vector<double> x0 = s.x, y0 = s.y, z0 = s.z;
   auto restore = [&](const char* why) {
     s.x = x0;
@@ -175,38 +228,16 @@ NewtonReport newtonImplicitEulerStep(ClothState& s, const ForceField& forces, co
   ws.potential.begin(s, forces, model, h, obstacles, ws.contactForce);
   const double tolerance = control.newtonTolerance * s.grid.spacing; // m
 
-  firstGuess(s, ws, model, h);
-  double energy = ws.potential.evaluate(s, &ws.gradient);
+  double energy = startIterate(s, ws, model, h);
   if (!std::isfinite(energy))
   {
-    // The extrapolation went too far: start from the start positions, moved
-    // with any obstacle surface they rest on (which is on their side there).
-    const std::vector<Vec3>& carried = ws.potential.carriedStart();
-    for (std::size_t p = 0; p < n; ++p)
-    {
-      s.x[p] = carried[p].x;
-      s.y[p] = carried[p].y;
-      s.z[p] = carried[p].z;
-    }
-    energy = ws.potential.evaluate(s, &ws.gradient);
-    if (!std::isfinite(energy))
-    {
-      return restore("the incremental potential is not finite at the start of the step");
-    }
+    return restore("the incremental potential is not finite at the start of the step");
   }
-
   bool converged = largestImbalanceMove(s, ws, h) <= tolerance;
   while (!converged && report.iterations < control.newtonMaxIterations)
   {
     ++report.iterations;
-    ws.potential.assembleHessian(s, ws.hessian);
-    ws.multigrid.setup(ws.hessian, ws.potential.fixed());
-    ws.direction = paddedZero(ws.potential.grid());
-    const Eigen::VectorXd rhs = -ws.gradient;
-    const SolveReport solve = preconditionedConjugateGradient(
-      [&](const Eigen::VectorXd& p, Eigen::VectorXd& out) { ws.hessian.multiply(p, out); },
-      [&](const Eigen::VectorXd& r, Eigen::VectorXd& out) { ws.multigrid.apply(r, out); }, rhs, ws.direction,
-      control.newtonSolverTolerance, control.solverMaxIterations);
+    const SolveReport solve = solveNewtonDirection(ws, s, control);
     report.linearIterations += solve.iterations;
     report.linearResidual = solve.residual;
     const double slope = ws.gradient.dot(ws.direction);
@@ -232,20 +263,7 @@ NewtonReport newtonImplicitEulerStep(ClothState& s, const ForceField& forces, co
   {
     return restore("Newton's method did not converge within NewtonMaxIterations");
   }
-
-  // v1 = (x1 - x0) / h; the change of v is the next step's first guess.
-  ws.lastVelocityChange.resize(n);
-  parallelFor(0, static_cast<long long>(n), [&](long long q) {
-    const std::size_t p = static_cast<std::size_t>(q);
-    const bool free = !s.pinned[p];
-    const Vec3 v1 = free ? (1.0 / h) * Vec3{ s.x[p] - x0[p], s.y[p] - y0[p], s.z[p] - z0[p] } : Vec3{};
-    ws.lastVelocityChange[p] = v1 - Vec3{ s.vx[p], s.vy[p], s.vz[p] };
-    s.vx[p] = v1.x;
-    s.vy[p] = v1.y;
-    s.vz[p] = v1.z;
-  }, ParticleGrain);
-  ws.lastStep = h;
-  ws.contactForce = ws.potential.obstacleSupport();
+  acceptStep(s, ws, x0, y0, z0, h);
   report.converged = true;
   report.energy = energy;
   return report;

@@ -518,6 +518,12 @@ struct RobustnessCase
   MaterialPreset fabric;
 };
 
+/// How gtest prints a case (instead of its bytes).
+void PrintTo(const RobustnessCase& c, std::ostream* out)
+{
+  *out << c.sceneName << ", " << materialPresetName(c.fabric);
+}
+
 std::string caseName(const testing::TestParamInfo<RobustnessCase>& info)
 {
   std::string fabricName = materialPresetName(info.param.fabric);
