@@ -20,17 +20,19 @@ namespace clothsim
 namespace
 {
 
-const char* const Description = R"(Simulates a scene headless. hanging (the default) and wave (a free sheet
-released from a sine wave, Figures 11/14; use --gravity 0 0 0) write a ParaView
-.pvd time series; cantilever runs the virtual cantilever bending test (Peirce,
-ASTM D1388) on a strip clamped at one end and reports its bending length.
+const char* const Description = R"(Simulates a scene headless. sphere-drape (the default: a 1 m cotton sheet
+dropped onto a ball), table-drape, double-tray (the paper's gallery: a sheet
+falling across two trays), hanging and wave (a free sheet released from a sine
+wave, Figures 11/14; use --gravity 0 0 0) write a ParaView .pvd time series, and
+the scene's own obstacles beside it (<output>-obstacles.vtp); cantilever runs
+the virtual cantilever bending test (Peirce, ASTM D1388) on a strip clamped at
+one end and reports its bending length.
 kes-bending-weft, kes-bending-warp and kes-shear run the virtual KES bending
 (0, 2.5, -2.5, 0 /cm) and shear (0, 8, -8, 0 degrees) tests on a specimen of
 --resolution particles (quasi-static, over --duration), write the specimen's
 .pvd and the loop as a KES loop CSV beside it (<output>-loop.csv, readable by
 --fit-loop and --material), and report the KES reading (B and 2HB, or G, 2HG
-and 2HG5, KES units). sphere-drape and table-drape drop a free sheet onto a
-sphere or a round table; cusick runs the Cusick drape test (a 30 cm specimen
+and 2HG5, KES units). cusick runs the Cusick drape test (a 30 cm specimen
 cut from --resolution NX particles across, on an 18 cm support disc) and
 prints its drape coefficient DC and the number of nodes (folds).
 

@@ -7,9 +7,11 @@
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
+#include "vtkXMLPolyDataWriter.h"
 
 #include <cmath>
 #include <cstdio>
@@ -198,19 +200,44 @@ std::vector<cloth::KesLoopPoint> loopOf(vtkTable* table, bool bending)
   return loop;
 }
 
-/// Writes a KES scene's loop as <output>-loop.csv beside the .pvd; its path,
-/// or empty (with a message) when it cannot be written.
-std::string writeLoop(const Options& options, vtkTable* table, bool bending)
+/// <output> without its .pvd, followed by `suffix`: a file beside the series.
+std::string besideOutput(const Options& options, const char* suffix)
 {
   std::string path = options.output;
   if (path.size() > 4 && path.compare(path.size() - 4, 4, ".pvd") == 0)
   {
     path.resize(path.size() - 4);
   }
-  path += "-loop.csv";
+  return path + suffix;
+}
+
+/// Writes a KES scene's loop as <output>-loop.csv beside the .pvd; its path,
+/// or empty (with a message) when it cannot be written.
+std::string writeLoop(const Options& options, vtkTable* table, bool bending)
+{
+  const std::string path = besideOutput(options, "-loop.csv");
   std::ofstream out(path);
   cloth::writeKesLoop(out, loopOf(table, bending), bending, "virtual KES " + options.scene.substr(4) + " test (clothsim)");
   if (!out)
+  {
+    std::cerr << "clothsim: cannot write " << path << "\n";
+    return "";
+  }
+  return path;
+}
+
+/// Writes the scene's own obstacles (the source's third port) as
+/// <output>-obstacles.vtp beside the .pvd, once: the scenes' obstacles do not
+/// move. Its path, or empty (with a message) when it cannot be written.
+std::string writeObstacles(const Options& options, vtkPolyData* obstacles)
+{
+  const std::string path = besideOutput(options, "-obstacles.vtp");
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputData(obstacles);
+  writer->SetFileName(path.c_str());
+  writer->SetDataModeToAppended();
+  writer->SetCompressorTypeToZLib();
+  if (writer->Write() == 0)
   {
     std::cerr << "clothsim: cannot write " << path << "\n";
     return "";
@@ -294,6 +321,16 @@ bool seriesFigures(const Options& options, vtkClothSimulation* source, const Ser
       figures["loop"] = path;
     }
     addKesReading(last, bending, figures);
+  }
+  vtkPolyData* obstacles = vtkPolyData::SafeDownCast(source->GetOutputDataObject(2));
+  if (options.write && obstacles && obstacles->GetNumberOfPoints() > 0)
+  {
+    const std::string path = writeObstacles(options, obstacles);
+    if (path.empty())
+    {
+      return false;
+    }
+    figures["obstacles"] = path;
   }
   figures["output"] = options.write ? Json(options.output) : Json(nullptr);
   return true;

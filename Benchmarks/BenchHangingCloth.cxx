@@ -27,6 +27,7 @@ namespace
 SceneParameters hangingScene(int n)
 {
   SceneParameters scene;
+  scene.kind = SceneKind::Hanging;
   scene.nx = scene.ny = n;
   scene.spacing = 1.0 / (n - 1);
   return scene;

@@ -1,7 +1,8 @@
 # The ParaView plugin: one VTK module (ClothSimulation/) wrapping ClothCore, its
 # Server Manager XML and, in a ParaView built with Qt, the properties panel's
 # Material menu (pqClothMaterialPropertyWidget), which fills the fabric fields
-# from the chosen preset.
+# from the chosen preset, and the first view of the source
+# (pqClothViewBehavior).
 set(interfaces)
 set(sources)
 if (PARAVIEW_USE_QT)
@@ -13,10 +14,18 @@ if (PARAVIEW_USE_QT)
     CLASS_NAME pqClothMaterialPropertyWidget
     INTERFACES material_interfaces
     SOURCES material_sources)
-  list(APPEND interfaces ${material_interfaces})
-  list(APPEND sources ${material_sources}
+  paraview_plugin_add_auto_start(
+    CLASS_NAME pqClothViewBehavior
+    STARTUP startup
+    SHUTDOWN shutdown
+    INTERFACES view_interfaces
+    SOURCES view_sources)
+  list(APPEND interfaces ${material_interfaces} ${view_interfaces})
+  list(APPEND sources ${material_sources} ${view_sources}
     pqClothMaterialPropertyWidget.cxx
-    pqClothMaterialPropertyWidget.h)
+    pqClothMaterialPropertyWidget.h
+    pqClothViewBehavior.cxx
+    pqClothViewBehavior.h)
 endif ()
 
 paraview_add_plugin(ClothSimulation

@@ -6,6 +6,9 @@
 #include "Parameterization.h"
 #include "SimulationParameters.h"
 
+#include "pqApplicationCore.h"
+#include "pqProxy.h"
+#include "pqServerManagerModel.h"
 #include "vtkSMEnumerationDomain.h"
 #include "vtkSMProperty.h"
 #include "vtkSMPropertyHelper.h"
@@ -13,6 +16,7 @@
 
 #include <QComboBox>
 #include <QHBoxLayout>
+#include <QTimer>
 
 #include <stdexcept>
 
@@ -41,6 +45,17 @@ pqClothMaterialPropertyWidget::pqClothMaterialPropertyWidget(
   this->addPropertyLink(this, "material", SIGNAL(materialChanged()), property);
   // A menu has no editing state: a change is finished when made.
   this->setChangeAvailableAsChangeFinished(true);
+
+  // A new source starts on a preset (Cotton): its fields show that preset's
+  // fabric, as if picked, rather than the Custom defaults the preset replaces.
+  // ParaView marks a new source so only after its panel is built.
+  QTimer::singleShot(0, this, [this, proxy, property]() {
+    pqProxy* source = pqApplicationCore::instance()->getServerManagerModel()->findItem<pqProxy*>(proxy);
+    if (source && source->modifiedState() == pqProxy::UNINITIALIZED)
+    {
+      this->fillFabric(vtkSMPropertyHelper(property).GetAsInt());
+    }
+  });
 }
 
 pqClothMaterialPropertyWidget::~pqClothMaterialPropertyWidget() = default;

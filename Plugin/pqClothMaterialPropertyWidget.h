@@ -1,7 +1,8 @@
 // The properties panel's Material menu (ParaView GUI only). Picking a shipped
 // preset writes its fabric into the fields it replaces (Areal Density, C0, k and d
 // of bending and shear, in the panel's units), so the panel shows the fabric in
-// use; switching back to Custom keeps those values as a starting point. Loading a
+// use; switching back to Custom keeps those values as a starting point. A new
+// source's fields show its default preset's fabric the same way. Loading a
 // state or a script setting Material does not touch the fields: only a choice
 // made in the menu does; but the menu shows whatever Material is, however set.
 // The link to the property goes by the entry's text, as ParaView links every

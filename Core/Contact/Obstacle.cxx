@@ -96,6 +96,11 @@ Bounds SphereObstacle::bounds() const
   return { Centre - r, Centre + r };
 }
 
+ObstacleShape SphereObstacle::shape() const
+{
+  return { ObstacleShape::Kind::Sphere, Centre, Radius, 0.0, bounds() };
+}
+
 DiscObstacle::DiscObstacle(const Vec3& top, double radius, double height)
   : Top(top)
   , Radius(radius)
@@ -140,6 +145,79 @@ bool DiscObstacle::nearest(const Vec3& p, double reach, SurfacePoint& out) const
 Bounds DiscObstacle::bounds() const
 {
   return { { Top.x - Radius, Top.y - Radius, Top.z - Height }, { Top.x + Radius, Top.y + Radius, Top.z } };
+}
+
+ObstacleShape DiscObstacle::shape() const
+{
+  return { ObstacleShape::Kind::Disc, Top, Radius, Height, bounds() };
+}
+
+BoxObstacle::BoxObstacle(const Bounds& box, double edgeRadius)
+  : Box(box)
+  , EdgeRadius(edgeRadius)
+{
+  requireFinitePoint("the box's low corner", box.low);
+  requireFinitePoint("the box's high corner", box.high);
+  requirePositiveLength("the box's width (x)", box.high.x - box.low.x);
+  requirePositiveLength("the box's depth (y)", box.high.y - box.low.y);
+  requirePositiveLength("the box's height (z)", box.high.z - box.low.z);
+  const Vec3 size = box.high - box.low;
+  if (!(edgeRadius >= 0.0 && 2.0 * edgeRadius < std::min({ size.x, size.y, size.z })))
+  {
+    throw std::invalid_argument("the box's edge radius must be >= 0 m and below half of its shortest side");
+  }
+}
+
+bool BoxObstacle::nearest(const Vec3& p, double reach, SurfacePoint& out) const
+{
+  // The rounded box is the core box (shrunk by the edge radius) grown by that
+  // radius. Per axis the excess over the core's nearer face: > 0 outside that
+  // slab.
+  const Vec3 centre = 0.5 * (Box.low + Box.high);
+  const Vec3 half = 0.5 * (Box.high - Box.low) - Vec3{ EdgeRadius, EdgeRadius, EdgeRadius };
+  const Vec3 q = p - centre;
+  const double sx = q.x >= 0.0 ? 1.0 : -1.0, sy = q.y >= 0.0 ? 1.0 : -1.0, sz = q.z >= 0.0 ? 1.0 : -1.0;
+  const Vec3 excess{ std::abs(q.x) - half.x, std::abs(q.y) - half.y, std::abs(q.z) - half.z };
+  double d;
+  Vec3 n;
+  if (excess.x > 0.0 || excess.y > 0.0 || excess.z > 0.0)
+  {
+    // Outside: the nearest point is on a face, an edge or a corner.
+    const Vec3 e{ sx * std::max(excess.x, 0.0), sy * std::max(excess.y, 0.0), sz * std::max(excess.z, 0.0) };
+    d = norm(e);
+    n = (1.0 / d) * e;
+  }
+  else
+  {
+    // Inside: the nearest face is the one with the largest (least negative) excess.
+    if (excess.x >= excess.y && excess.x >= excess.z)
+    {
+      d = excess.x;
+      n = { sx, 0.0, 0.0 };
+    }
+    else if (excess.y >= excess.z)
+    {
+      d = excess.y;
+      n = { 0.0, sy, 0.0 };
+    }
+    else
+    {
+      d = excess.z;
+      n = { 0.0, 0.0, sz };
+    }
+  }
+  d -= EdgeRadius;
+  if (std::abs(d) > reach)
+  {
+    return false;
+  }
+  out = { d, n, Vec3{} };
+  return true;
+}
+
+ObstacleShape BoxObstacle::shape() const
+{
+  return { ObstacleShape::Kind::Box, 0.5 * (Box.low + Box.high), EdgeRadius, 0.0, Box };
 }
 
 } // namespace cloth

@@ -1,8 +1,9 @@
 // Obstacles the cloth collides with (section 3.4, "Collision forces"): rigid or
 // moving surfaces queried for the nearest surface point of a particle. Analytic
 // shapes (a half-space, a sphere, a solid capped cylinder for tables and the
-// Cusick support disc) are exact; any other surface is a triangle mesh
-// (TriangleMeshObstacle.h). Distances are signed, > 0 outside the solid.
+// Cusick support disc, a box for the double tray) are exact; any other surface is
+// a triangle mesh (TriangleMeshObstacle.h). Distances are signed, > 0 outside the
+// solid.
 #pragma once
 
 #include "Vec3.h"
@@ -29,6 +30,26 @@ struct Bounds
   double distanceTo(const Vec3& p) const;
 };
 
+/// What an obstacle is, for a front end that draws it (the plugin's Obstacles
+/// output): the analytic shapes with their dimensions at the current time; a
+/// plane or a triangle mesh by its kind alone (a plane has no extent to draw, a
+/// mesh came from the front end, which has it).
+struct ObstacleShape
+{
+  enum class Kind
+  {
+    Plane,
+    Sphere, // centre, radius
+    Disc,   // centre: of the top face; radius, height (downwards from the top)
+    Box,    // box: its two corners; radius: of its rounded edges
+    Mesh
+  };
+  Kind kind = Kind::Mesh;
+  Vec3 centre;                       // m
+  double radius = 0.0, height = 0.0; // m
+  Bounds box;                        // m
+};
+
 class Obstacle
 {
 public:
@@ -45,6 +66,8 @@ public:
   virtual Bounds bounds() const = 0;
   /// The fastest any point of the surface moves, m/s (0 for a fixed obstacle).
   virtual double speedMax() const { return 0.0; }
+  /// Its shape at the current time.
+  virtual ObstacleShape shape() const = 0;
 };
 
 using ObstacleSet = std::vector<std::shared_ptr<Obstacle>>;
@@ -57,6 +80,7 @@ public:
   PlaneObstacle(const Vec3& point, const Vec3& normal);
   bool nearest(const Vec3& p, double reach, SurfacePoint& out) const override;
   Bounds bounds() const override;
+  ObstacleShape shape() const override { return { ObstacleShape::Kind::Plane, Vec3{}, 0.0, 0.0, Bounds{} }; }
 
 private:
   Vec3 Point, Normal;
@@ -69,6 +93,7 @@ public:
   SphereObstacle(const Vec3& centre, double radius);
   bool nearest(const Vec3& p, double reach, SurfacePoint& out) const override;
   Bounds bounds() const override;
+  ObstacleShape shape() const override;
 
 private:
   Vec3 Centre;
@@ -84,10 +109,28 @@ public:
   DiscObstacle(const Vec3& top, double radius, double height);
   bool nearest(const Vec3& p, double reach, SurfacePoint& out) const override;
   Bounds bounds() const override;
+  ObstacleShape shape() const override;
 
 private:
   Vec3 Top;
   double Radius, Height;
+};
+
+/// A solid axis-aligned box between two corners (m, low < high in x, y and z),
+/// its edges and corners rounded to edgeRadius (m, >= 0, below half of each
+/// side): a tray of the double-tray scene. A sharp edge is exact but folds a
+/// particle cloth over one segment; a real tray's rim is rounded.
+class BoxObstacle : public Obstacle
+{
+public:
+  explicit BoxObstacle(const Bounds& box, double edgeRadius = 0.0);
+  bool nearest(const Vec3& p, double reach, SurfacePoint& out) const override;
+  Bounds bounds() const override { return Box; }
+  ObstacleShape shape() const override;
+
+private:
+  Bounds Box;
+  double EdgeRadius;
 };
 
 } // namespace cloth

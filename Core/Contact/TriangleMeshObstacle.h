@@ -35,6 +35,7 @@ public:
   bool nearest(const Vec3& p, double reach, SurfacePoint& out) const override;
   Bounds bounds() const override;
   double speedMax() const override { return SpeedMax; }
+  ObstacleShape shape() const override { return { ObstacleShape::Kind::Mesh, Vec3{}, 0.0, 0.0, Bounds{} }; }
 
   /// Triangles dropped at construction for having (nearly) zero area.
   int droppedTriangles() const { return Dropped; }

@@ -66,6 +66,8 @@ public:
   /// nothing changes.
   StartPlacement setObstacles(const ObstacleSet& added);
   const ObstacleSet& obstacles() const { return Obstacles; }
+  /// The scene's own obstacles alone (SceneFactory.h).
+  const ObstacleSet& sceneObstacles() const { return SceneObstacles; }
   /// Which particles touched an obstacle in the last step.
   const ContactField& contacts() const { return Contacts; }
 

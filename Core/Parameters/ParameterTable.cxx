@@ -24,6 +24,7 @@ constexpr ParameterChoice SceneChoices[] = {
   { 7, "Drape Over Table", "table-drape" },
   { 8, "Cusick Drape Test", "cusick" },
   { 9, "Horizontal Sheet", "sheet" },
+  { 10, "Double Tray", "double-tray" },
 };
 constexpr ParameterChoice PinningChoices[] = {
   { 0, "None", "none" },
@@ -83,7 +84,7 @@ const char* const RelativeResidual = "it is the residual relative to the right-h
 // { name, accessor, flag, metavar, type, components, defaults, panel min, panel max,
 //   unit, group, core, doc }
 const Parameter Table[] = {
-  menu({ "Scene", "Scene", "--scene", "NAME", T::Choice, 1, { 0 }, 0, 9, "", "Cloth",
+  menu({ "Scene", "Scene", "--scene", "NAME", T::Choice, 1, { 6 }, 0, 10, "", "Cloth",
          "SceneParameters::kind", "what is simulated (README, \"Scenes\")" },
     SceneChoices),
   { "Resolution", "Resolution", "--resolution", "NX NY", T::Integer, 2, { 65, 65 }, 2, 2049, "", "Cloth",
@@ -93,7 +94,7 @@ const Parameter Table[] = {
   menu({ "Pinning", "Pinning", "--pinning", "NAME", T::Choice, 1, { 1 }, 0, 2, "", "Cloth",
          "SceneParameters::pinning", "which particles of the hanging cloth are held" },
     PinningChoices),
-  menu({ "Material", "Material", "--preset", "NAME", T::Choice, 1, { 0 }, 0, 3, "", "Fabric",
+  menu({ "Material", "Material", "--preset", "NAME", T::Choice, 1, { 1 }, 0, 3, "", "Fabric",
          "applyMaterial (MaterialPresets.h)",
          "shipped KES material; its W, B, 2HB, G, 2HG and C0 replace the fabric options (custom: the options)" },
     MaterialChoices),

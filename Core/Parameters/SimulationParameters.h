@@ -36,14 +36,17 @@ enum class SceneKind
   Cusick = 8,
   // A free horizontal sheet with no obstacle of its own, for the obstacles a
   // front end supplies (the ParaView Obstacles input).
-  Sheet = 9
+  Sheet = 9,
+  // The paper's gallery "double tray": a sheet dropped across two boxes side
+  // by side with a gap between them (DrapeScene.h).
+  DoubleTray = 10
 };
 
 /// True for the drape scenes (DrapeScene.h), whose obstacles come with the scene.
 inline bool isDrape(SceneKind kind)
 {
   return kind == SceneKind::SphereDrape || kind == SceneKind::TableDrape || kind == SceneKind::Cusick ||
-    kind == SceneKind::Sheet;
+    kind == SceneKind::Sheet || kind == SceneKind::DoubleTray;
 }
 
 /// True for the virtual KES test scenes.

@@ -28,6 +28,20 @@ double drapeObstacleRadius(const SceneParameters& scene)
   }
 }
 
+std::array<Bounds, 2> doubleTrays(const SceneParameters& scene)
+{
+  const double width = (scene.nx - 1) * scene.spacing, depth = (scene.ny - 1) * scene.spacing;
+  const double gap = 0.2 * width, trayWidth = 0.3 * width, height = 0.25 * width, halfDepth = 0.3 * depth;
+  const double inner = 0.5 * gap, outer = inner + trayWidth;
+  return { Bounds{ { -outer, -halfDepth, -height }, { -inner, halfDepth, 0.0 } },
+    Bounds{ { inner, -halfDepth, -height }, { outer, halfDepth, 0.0 } } };
+}
+
+double doubleTrayRimRadius(const SceneParameters& scene)
+{
+  return 0.02 * (scene.nx - 1) * scene.spacing;
+}
+
 std::vector<double> cutSpecimenMasses(const ClothState& s, double arealDensity)
 {
   const double quarterCell = 0.25 * arealDensity * s.grid.spacing * s.grid.spacing;
@@ -119,6 +133,12 @@ ObstacleSet drapeObstacles(const SceneParameters& scene)
       break;
     case SceneKind::Cusick:
       obstacles.push_back(std::make_shared<DiscObstacle>(Vec3{}, radius, TableThickness));
+      break;
+    case SceneKind::DoubleTray:
+      for (const Bounds& tray : doubleTrays(scene))
+      {
+        obstacles.push_back(std::make_shared<BoxObstacle>(tray, doubleTrayRimRadius(scene)));
+      }
       break;
     default:
       break;

@@ -13,13 +13,19 @@
 //                Resolution[0] x Resolution[0] particles across the diameter
 //                (Spacing is not used): the cells whose centre lies in the
 //                circle;
-//   Sheet:       the sheet alone at z = 0, for obstacles given from outside.
+//   Sheet:       the sheet alone at z = 0, for obstacles given from outside;
+//   DoubleTray:  the paper's gallery "double tray": two solid boxes side by
+//                side along x, tops at z = 0, a gap between them
+//                (doubleTrays); the sheet falls across both, into the gap and
+//                over their outer edges.
 // Each starts at rest one thickness above its obstacle.
 #pragma once
 
 #include "ClothState.h"
 #include "Obstacle.h"
 #include "SimulationParameters.h"
+
+#include <array>
 
 namespace cloth
 {
@@ -43,6 +49,15 @@ inline double cusickSpacing(const SceneParameters& scene)
 }
 inline const double CusickSpecimenRadius = cusickSpecimenRadius(SceneParameters{});
 inline const double CusickSupportRadius = cusickSupportRadius(SceneParameters{});
+
+/// The two trays of the DoubleTray scene, m, in proportion to the sheet's
+/// width W = (Resolution[0] - 1) Spacing and depth D: each 0.3 W wide and
+/// 0.25 W high, 0.6 D deep, 0.2 W apart, so that 0.1 W of the sheet overhangs
+/// their outer edges and 0.2 D their front and back.
+std::array<Bounds, 2> doubleTrays(const SceneParameters& scene);
+/// The radius their edges are rounded to, m: 0.02 W (a sharp edge would fold
+/// the cloth over a single segment).
+double doubleTrayRimRadius(const SceneParameters& scene);
 
 /// The obstacle's radius the scene uses, m.
 double drapeObstacleRadius(const SceneParameters& scene);

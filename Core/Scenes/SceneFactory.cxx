@@ -29,6 +29,7 @@ ClothState makeCloth(const SceneParameters& scene, const ModelParameters& model)
     case SceneKind::TableDrape:
     case SceneKind::Cusick:
     case SceneKind::Sheet:
+    case SceneKind::DoubleTray:
       return makeDrapeSheet(scene, model);
     case SceneKind::Hanging:
       break;

@@ -13,7 +13,8 @@ from paraview import simple, servermanager
 simple.LoadPlugin(sys.argv[1], remote=False, ns=vars(simple))
 n = int(sys.argv[2]) if len(sys.argv) > 2 else 33
 
-cloth = simple.ClothSimulation(Resolution=[n, n], Spacing=1.0 / (n - 1), Duration=1.0, OutputInterval=0.5)
+cloth = simple.ClothSimulation(Scene="Hanging Cloth", Material="Custom", Resolution=[n, n], Spacing=1.0 / (n - 1),
+                               Duration=1.0, OutputInterval=0.5)
 print("%10s %12s %12s %10s" % ("C0 (J)", "min z (m)", "max strain", "steps"))
 for c0 in (250.0, 500.0, 1000.0, 2000.0, 4000.0):
     cloth.C0 = c0

@@ -44,9 +44,10 @@
 
       <OutputPort name="Cloth" index="0" />
       <OutputPort name="KES Loop" index="1" />
+      <OutputPort name="Obstacles" index="2" />
 
       <IntVectorProperty name="Scene" command="SetScene"
-        number_of_elements="1" default_values="0">
+        number_of_elements="1" default_values="6">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Hanging Cloth" />
           <Entry value="1" text="Cantilever Strip" />
@@ -58,6 +59,7 @@
           <Entry value="7" text="Drape Over Table" />
           <Entry value="8" text="Cusick Drape Test" />
           <Entry value="9" text="Horizontal Sheet" />
+          <Entry value="10" text="Double Tray" />
         </EnumerationDomain>
         <Documentation>
           Hanging Cloth: the cloth hangs in the x-z plane (z up) from its top row, pinned as
@@ -77,8 +79,9 @@
           the weft or the warp yarns) or sheared through 0, +8, -8, 0 degrees over
           [0, Duration]; its moment per width or shear force per length is read from the
           forces by virtual work. The second output port ("KES Loop") is the loop so far, a
-          table in KES units: show it in a Line Chart View with "Use Index For X Axis" off
-          and the curvature or angle column as X Array. Saved as CSV (File, Save Data) it
+          table in KES units: the GUI opens it in a Line Chart beside the specimen, against
+          its curvature or angle column (elsewhere: "Use Index For X Axis" off and that
+          column as X Array). Saved as CSV (File, Save Data) it
           is a loop file that Material File accepts. The field data adds the KES reading of
           the loop, in KES units, once the cycle is complete: B and 2HB (bending; slope
           between 0.5 and 1.5 /cm and width at 1 /cm, averaged over both sides), or G, 2HG
@@ -94,11 +97,16 @@
           the area of the drape's shadow on the x-y plane, Sd the disc's, Sf the flat
           specimen's), DrapeNodes (the number of folds around the outline),
           ProjectedArea S (m^2) and DrapeRmsSpeed (m/s, the overhang's rms speed; the
-          drape has settled when it is below 1 mm/s and DC stops changing). Add a Cylinder source (radius 0.09, axis along z) to see
-          the disc; it is part of the scene, not an input. Horizontal Sheet: a free sheet
+          drape has settled when it is below 1 mm/s and DC stops changing). The support
+          disc is drawn on the third output port, Obstacles, with the other scenes' own
+          obstacles. Horizontal Sheet: a free sheet
           flat in the x-y plane at z = 0, centred on the z axis, with no obstacle of its
           own: connect one (a Sphere with its centre below, say at 0 0 -0.3) to the
-          Obstacles input and press Play.
+          Obstacles input and press Play. Double Tray (the paper's gallery): the sheet one
+          Thickness above two solid boxes side by side along x, tops at z = 0, each 0.3 of
+          the sheet's width W wide and 0.25 W high, 0.6 of its depth deep, 0.2 W apart; it
+          falls across both, into the gap and over their outer edges (turn Self Collision
+          on, so that the folds in the gap do not pass through each other).
         </Documentation>
       </IntVectorProperty>
 
@@ -121,7 +129,7 @@
       </DoubleVectorProperty>
 
       <IntVectorProperty name="Material" command="SetMaterial"
-        number_of_elements="1" default_values="0" panel_widget="cloth_material">
+        number_of_elements="1" default_values="1" panel_widget="cloth_material">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Custom" />
           <Entry value="1" text="Cotton" />
@@ -135,8 +143,9 @@
           used instead of Areal Density, k Bending, d Bending, k Shear, d Shear and C0 below;
           M and F still scale them. Custom uses those properties. A .kes Material File, when
           set, takes precedence. Picking a preset in this menu writes its values into the
-          fields below, which are greyed out while a preset is chosen; back on Custom they
-          keep those values as a starting point. (A script setting Material leaves the
+          fields below (as a new source does for its default, Cotton), which are greyed
+          out while a preset is chosen; back on Custom they keep those values as a
+          starting point. (A script setting Material leaves the
           fields as they are; the values in use are always in the output's field data:
           kBending, dBending, kShear, dShear, ArealDensityUsed.)
         </Documentation>
@@ -609,10 +618,13 @@
       <Hints>
         <!-- Sources > Cloth > Cloth Simulation (and Sources > Alphabetical). -->
         <ShowInMenu category="Cloth" />
-        <!-- The KES Loop table is shown on demand (a Line Chart View), not on
-             every Apply: for the dynamic scenes it is empty. -->
+        <!-- The KES Loop table is not shown on every Apply: for the dynamic
+             scenes it is empty. The GUI opens it in a Line Chart for the KES
+             scenes (pqClothViewBehavior). -->
         <View type="None" port="1" />
         <PipelineIcon name="XYChartView" port="1" />
+        <!-- The scene's obstacles: opaque surfaces. -->
+        <RepresentationType view="RenderView" type="Surface" port="2" />
       </Hints>
 
       <PropertyGroup label="Cloth">

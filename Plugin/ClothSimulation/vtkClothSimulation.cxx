@@ -10,6 +10,7 @@
 #include "OutputTimes.h"
 #include "Simulation.h"
 #include "vtkClothFieldNames.h"
+#include "vtkClothObstacleOutput.h"
 #include "vtkClothObstacleTracker.h"
 #include "vtkClothOutput.h"
 #include "vtkClothProperties.h"
@@ -62,7 +63,7 @@ vtkClothSimulation::vtkClothSimulation()
   // Every property's default is the parameter table's (ParameterTable.h).
   cloth::setDefaultProperties(this);
   this->SetNumberOfInputPorts(1);
-  this->SetNumberOfOutputPorts(2);
+  this->SetNumberOfOutputPorts(3);
 }
 
 int vtkClothSimulation::FillInputPortInformation(int, vtkInformation* info)
@@ -113,7 +114,7 @@ bool vtkClothSimulation::CheckTimeProperties()
 int vtkClothSimulation::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  for (int port = 0; port < 2; ++port)
+  for (int port = 0; port < this->GetNumberOfOutputPorts(); ++port)
   {
     outputVector->GetInformationObject(port)->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
     outputVector->GetInformationObject(port)->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
@@ -125,7 +126,7 @@ int vtkClothSimulation::RequestInformation(
   const std::vector<double> times = cloth::outputTimes(this->Duration, this->OutputInterval);
   // TIME_RANGE must accompany TIME_STEPS or the pipeline never re-executes.
   const double range[2] = { 0.0, this->Duration };
-  for (int port = 0; port < 2; ++port)
+  for (int port = 0; port < this->GetNumberOfOutputPorts(); ++port)
   {
     vtkInformation* outInfo = outputVector->GetInformationObject(port);
     outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), static_cast<int>(times.size()));
@@ -139,10 +140,10 @@ int vtkClothSimulation::RequestInformation(
 
 namespace
 {
-/// The time asked of either output port (a chart may ask for the loop alone), s.
+/// The time asked of any output port (a chart may ask for the loop alone), s.
 double requestedTime(vtkInformationVector* outputVector)
 {
-  for (int port = 0; port < 2; ++port)
+  for (int port = 0; port < outputVector->GetNumberOfInformationObjects(); ++port)
   {
     vtkInformation* info = outputVector->GetInformationObject(port);
     if (info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
@@ -208,6 +209,7 @@ int vtkClothSimulation::RequestData(
   request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
   vtkPolyData* output = vtkPolyData::GetData(outputVector->GetInformationObject(0));
   vtkTable* loop = vtkTable::GetData(outputVector->GetInformationObject(1));
+  vtkPolyData* obstacles = vtkPolyData::GetData(outputVector->GetInformationObject(2));
   if (!this->CheckTimeProperties())
   {
     return 0;
@@ -221,7 +223,7 @@ int vtkClothSimulation::RequestData(
   time = std::max(0.0, std::min(time, this->Duration));
   if (this->Scene >= SCENE_KES_BENDING_WEFT && this->Scene <= SCENE_KES_SHEAR)
   {
-    return this->RunKesTest(time, output, loop) ? 1 : 0;
+    return this->RunKesTest(time, output, loop, obstacles) ? 1 : 0;
   }
 
   // With obstacles this pass goes only as far as the time the input was
@@ -238,11 +240,12 @@ int vtkClothSimulation::RequestData(
   cloth::fillClothOutput(sim.state(), sim.forces(), sim.summary(), sim.model(), this->Scene, output);
   cloth::addContactReport(sim, cloth::sceneParameters(this), output);
   cloth::addIntegratorReport(sim, output->GetFieldData());
+  cloth::fillObstacleOutput(sim.sceneObstacles(), obstacles);
   if (target < time)
   {
     request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
   }
-  this->FinishOutputs(sim.state().time, output, loop);
+  this->FinishOutputs(sim.state().time, output, loop, obstacles);
   return 1;
 }
 
@@ -299,7 +302,7 @@ bool vtkClothSimulation::AdvanceSimulation(double target)
   return true;
 }
 
-void vtkClothSimulation::FinishOutputs(double time, vtkPolyData* output, vtkTable* loop)
+void vtkClothSimulation::FinishOutputs(double time, vtkPolyData* output, vtkTable* loop, vtkPolyData* obstacles)
 {
   if (this->Internals->LoopFit)
   {
@@ -307,9 +310,10 @@ void vtkClothSimulation::FinishOutputs(double time, vtkPolyData* output, vtkTabl
   }
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
   loop->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
+  obstacles->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
 }
 
-bool vtkClothSimulation::RunKesTest(double time, vtkPolyData* output, vtkTable* loop)
+bool vtkClothSimulation::RunKesTest(double time, vtkPolyData* output, vtkTable* loop, vtkPolyData* obstacles)
 {
   vtkInternals& internals = *this->Internals;
   const double fraction = time / this->Duration;
@@ -340,7 +344,7 @@ bool vtkClothSimulation::RunKesTest(double time, vtkPolyData* output, vtkTable* 
   cloth::fillKesOutput(test, output, loop);
   // The specimen has no clock of its own: its time is the point of the cycle.
   vtkDoubleArray::SafeDownCast(output->GetFieldData()->GetArray(cloth::fields::SimulationTime))->SetValue(0, time);
-  this->FinishOutputs(time, output, loop);
+  this->FinishOutputs(time, output, loop, obstacles); // the instrument's clamps are not drawn
   return true;
 }
 

@@ -22,6 +22,11 @@
  * Output port 1: the loop of the virtual KES test scenes, a vtkTable (empty for
  * the other scenes).
  *
+ * Output port 2: the scene's own obstacles (the drapes' sphere, table and
+ * Cusick support disc, the double tray's boxes) as triangle surfaces where they
+ * are at the output time, with the point array ObstacleIndex; empty for the
+ * scenes without one. The Obstacles input is not repeated here.
+ *
  * Input port 0 (optional, repeatable): Obstacles, any polygonal surfaces
  * (vtkPolyData, or composite data of them) the cloth collides with, kept a
  * Thickness away with Coulomb Friction. They are followed in time: the input is
@@ -70,7 +75,8 @@ public:
     SCENE_SPHERE_DRAPE = 6,     // a free sheet dropped onto a sphere
     SCENE_TABLE_DRAPE = 7,      // a free sheet dropped onto a round table
     SCENE_CUSICK = 8,           // the Cusick drape test (30 cm specimen, 18 cm disc)
-    SCENE_SHEET = 9             // a free horizontal sheet for the Obstacles input
+    SCENE_SHEET = 9,            // a free horizontal sheet for the Obstacles input
+    SCENE_DOUBLE_TRAY = 10      // a sheet dropped across two trays (the paper's gallery)
   };
 
   /// Pinning choices (values of the Pinning property).
@@ -135,6 +141,8 @@ public:
   /// These scenes bring their own obstacle, in addition to any on the
   /// Obstacles input. SCENE_SHEET: the free sheet flat at z = 0, centred on
   /// the z axis, with no obstacle of its own: drop it on the Obstacles input.
+  /// SCENE_DOUBLE_TRAY: the sheet one Thickness above two boxes side by side
+  /// along x with a gap between them (Core/Scenes/DrapeScene.h, doubleTrays).
   vtkSetMacro(Scene, int);
   vtkGetMacro(Scene, int);
   ///@}
@@ -446,10 +454,10 @@ private:
   bool AdvanceSimulation(double target);
   /// Builds (when stale or asked for an earlier time) and advances the KES
   /// test of a KES scene; false after an error.
-  bool RunKesTest(double time, vtkPolyData* output, vtkTable* loop);
+  bool RunKesTest(double time, vtkPolyData* output, vtkTable* loop, vtkPolyData* obstacles);
   /// The field data of a .csv MaterialFile's fit, when one was used, and the
-  /// time of both outputs, s.
-  void FinishOutputs(double time, vtkPolyData* output, vtkTable* loop);
+  /// time of every output, s.
+  void FinishOutputs(double time, vtkPolyData* output, vtkTable* loop, vtkPolyData* obstacles);
 
   struct vtkInternals;
   vtkInternals* Internals;

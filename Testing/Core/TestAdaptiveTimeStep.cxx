@@ -56,6 +56,7 @@ namespace
 SceneParameters smallScene()
 {
   SceneParameters scene;
+  scene.kind = SceneKind::Hanging;
   scene.nx = 13;
   scene.ny = 11;
   scene.spacing = 0.02;

@@ -61,6 +61,7 @@ TEST(AirResistance, FallingSheetReachesTerminalVelocity)
   // A free sheet in the x-z plane falling along -y, flat to the air: every
   // particle has m / a = w, so m g = C3 a v^2 gives v_t = sqrt(w g / C3) for all.
   SceneParameters scene;
+  scene.kind = SceneKind::Hanging;
   scene.nx = scene.ny = 9;
   scene.spacing = 0.05;
   scene.pinning = Pinning::None;
@@ -82,6 +83,7 @@ TEST(AirResistance, FallingSheetReachesTerminalVelocity)
 TEST(AirResistance, WindPushesTheClothDownwind)
 {
   SceneParameters scene;
+  scene.kind = SceneKind::Hanging;
   scene.nx = scene.ny = 9;
   scene.spacing = 1.0 / 8;
   scene.pinning = Pinning::TopEdge;

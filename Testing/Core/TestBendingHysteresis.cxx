@@ -59,6 +59,7 @@ TEST(BendingHysteresis, HangingClothLosesEnergyToTheLoop)
   // explicit step's own small drift) and the cloth with it ends with less.
   auto run = [](double width) {
     SceneParameters scene;
+    scene.kind = SceneKind::Hanging;
     scene.nx = scene.ny = 13;
     scene.spacing = 1.0 / 12;
     scene.pinning = Pinning::TopEdge;

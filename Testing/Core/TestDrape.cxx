@@ -165,6 +165,7 @@ TEST(Drape, CusickTestReadsTheDrapeOnceItHasStoppedMoving)
   EXPECT_LT(unsettled.rmsSpeed, 0.1); // m/s
 
   SceneParameters hanging;
+  hanging.kind = SceneKind::Hanging;
   EXPECT_THROW(runCusickTest(hanging, model, control, settling), std::invalid_argument);
 }
 

@@ -17,6 +17,7 @@ namespace
 SceneParameters scene(int n, double spacing, Pinning pinning = Pinning::TopCorners)
 {
   SceneParameters s;
+  s.kind = SceneKind::Hanging;
   s.nx = n;
   s.ny = n;
   s.spacing = spacing;
@@ -66,7 +67,8 @@ TEST(HangingCloth, PinnedParticlesNeverMove)
 TEST(HangingCloth, DefaultClothAfterOneSecond)
 {
   // The acceptance state: 65 x 65, 1 m x 1 m, default C0, t = 1 s.
-  const SceneParameters sc; // defaults
+  SceneParameters sc; // the default grid, hanging
+  sc.kind = SceneKind::Hanging;
   ASSERT_EQ(sc.nx, 65);
   Simulation sim(sc, ModelParameters{}, StepControl{});
   const ClothState initial = sim.state();

@@ -314,6 +314,7 @@ TEST(Obstacles, ClothOnAnInclineSticksBelowTheFrictionAngleAndSlidesAboveIt)
 TEST(Obstacles, ClothStartingInsideIsMovedOutOrRefusedWithTheStateKept)
 {
   SceneParameters scene;
+  scene.kind = SceneKind::Hanging;
   scene.nx = scene.ny = 9;
   scene.spacing = 0.02;
   scene.pinning = Pinning::None;
@@ -382,4 +383,79 @@ TEST(Obstacles, ClothDropsOntoTheRoundTableAndHangsOverItsEdge)
   const ClothState& s = sim.state();
   EXPECT_NEAR(s.z[s.grid.index(8, 8)], model.contact.thickness, 1e-4); // lying on the top
   EXPECT_LT(s.z[s.grid.index(0, 0)], -0.05);                           // the corners hang over the edge
+}
+
+TEST(Obstacles, BoxDistanceIsTheGradientOfItsDistanceFieldWithRoundedEdges)
+{
+  // Faces, a rounded edge and the inside against the closed form, then the
+  // normal against the finite-difference gradient of the distance at random
+  // points: a wrong sign or a missed edge radius would show in both.
+  const double r = 0.01;
+  const BoxObstacle box(Bounds{ { -0.2, -0.1, -0.3 }, { 0.2, 0.1, 0.0 } }, r);
+  SurfacePoint sp;
+  ASSERT_TRUE(box.nearest({ 0.05, 0.02, 0.04 }, 1.0, sp)); // above the top face
+  EXPECT_NEAR(sp.distance, 0.04, 1e-15);
+  EXPECT_NEAR(sp.normal.z, 1.0, 1e-15);
+  ASSERT_TRUE(box.nearest({ 0.23, 0.0, 0.03 }, 1.0, sp)); // beyond the rim at x = 0.2, z = 0
+  const double ex = 0.23 - 0.19, ez = 0.03 + 0.01;       // from the rim's centre line
+  EXPECT_NEAR(sp.distance, std::hypot(ex, ez) - r, 1e-14);
+  EXPECT_NEAR(sp.normal.x, ex / std::hypot(ex, ez), 1e-12);
+  ASSERT_TRUE(box.nearest({ 0.0, 0.095, -0.15 }, 1.0, sp)); // inside, nearest the +y face
+  EXPECT_NEAR(sp.distance, -0.005, 1e-15);
+  EXPECT_NEAR(sp.normal.y, 1.0, 1e-15);
+  EXPECT_FALSE(box.nearest({ 0.0, 0.0, 0.5 }, 0.1, sp));
+
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> coordinate(-0.35, 0.35);
+  const double step = 1e-7;
+  auto distance = [&](const Vec3& p) {
+    SurfacePoint q;
+    EXPECT_TRUE(box.nearest(p, Infinity, q));
+    return q.distance;
+  };
+  for (int k = 0; k < 300; ++k)
+  {
+    const Vec3 p{ coordinate(rng), coordinate(rng), coordinate(rng) };
+    ASSERT_TRUE(box.nearest(p, Infinity, sp));
+    const Vec3 gradient{ (distance(p + Vec3{ step, 0, 0 }) - distance(p - Vec3{ step, 0, 0 })) / (2 * step),
+      (distance(p + Vec3{ 0, step, 0 }) - distance(p - Vec3{ 0, step, 0 })) / (2 * step),
+      (distance(p + Vec3{ 0, 0, step }) - distance(p - Vec3{ 0, 0, step })) / (2 * step) };
+    EXPECT_LT(norm(gradient - sp.normal), 1e-5) << "at " << p.x << " " << p.y << " " << p.z;
+  }
+  EXPECT_THROW(BoxObstacle(Bounds{ { 0, 0, 0 }, { 0.1, 0.1, 0.1 } }, 0.05), std::invalid_argument);
+  EXPECT_THROW(BoxObstacle(Bounds{ { 0, 0, 0 }, { -0.1, 0.1, 0.1 } }), std::invalid_argument);
+}
+
+TEST(Obstacles, DoubleTraySheetRestsOnBothTraysAndHangsIntoTheGapAndOverTheEdges)
+{
+  SceneParameters scene;
+  scene.kind = SceneKind::DoubleTray;
+  scene.nx = scene.ny = 25;
+  scene.spacing = 1.0 / 24; // a 1 m sheet
+  ModelParameters model = dropModel();
+  model.contact.selfCollision = true;
+  Simulation sim(scene, model, StepControl{});
+  ASSERT_EQ(sim.obstacles().size(), 2u);
+  const double h = model.contact.thickness;
+  for (int frame = 1; frame <= 30; ++frame)
+  {
+    sim.advanceTo(0.1 * frame);
+    const std::vector<double> d = obstacleDistances(sim.state(), sim.obstacles());
+    ASSERT_GE(*std::min_element(d.begin(), d.end()), 0.5 * h) << "inside a tray at t = " << sim.state().time;
+  }
+  // Rows across the middle (y = 0): on top of each tray at the thickness,
+  // below the tops in the gap and beyond the outer edges.
+  const ClothState& s = sim.state();
+  const int middle = 12;
+  auto zAt = [&](int column) { return s.z[s.grid.index(middle, column)]; };
+  const std::array<Bounds, 2> trays = doubleTrays(scene);
+  for (const Bounds& tray : trays)
+  {
+    const int column = static_cast<int>(std::lround((0.5 * (tray.low.x + tray.high.x) + 0.5) * 24));
+    EXPECT_NEAR(zAt(column), h, 0.2 * h) << "on the tray at column " << column;
+  }
+  EXPECT_LT(zAt(12), -0.03);                   // sagging into the 0.2 m gap
+  EXPECT_LT(std::max(zAt(0), zAt(24)), -0.05); // hanging over the outer edges
+  EXPECT_LT(s.z[s.grid.index(0, 12)], -0.1);   // and over the front and back
+  EXPECT_LT(sim.summary().speedMax, 0.05);     // m/s: at rest
 }

@@ -28,6 +28,7 @@ namespace fixtures
 inline ClothState perturbedSheet(int nx, int ny, double sigma, double amplitude, unsigned seed)
 {
   SceneParameters scene;
+  scene.kind = SceneKind::Hanging;
   scene.nx = nx;
   scene.ny = ny;
   scene.spacing = sigma;
@@ -84,6 +85,7 @@ inline ModelParameters cotton()
 inline SceneParameters hanging(int n)
 {
   SceneParameters scene;
+  scene.kind = SceneKind::Hanging;
   scene.nx = scene.ny = n;
   scene.spacing = 1.0 / (n - 1);
   return scene;

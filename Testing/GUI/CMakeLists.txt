@@ -33,3 +33,19 @@ add_test(NAME GUI.ClothMaterialMenuFollowsProperty
     "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/ClothMaterialMenuFollowsProperty.xml"
     --exit)
 set_tests_properties(GUI.ClothMaterialMenuFollowsProperty PROPERTIES LABELS "gui" TIMEOUT 300)
+
+# What a new user sees: the default scene (a cotton sheet above its ball) in a
+# three-quarter view on Apply, not an empty background; after Play, the sheet
+# draped over the grey ball in a Strain map that covers the data. Each view is
+# compared with its baseline (Testing/Data/Baseline) when the script ends.
+foreach (test IN ITEMS ClothFirstView ClothDefaultScenePlay)
+  add_test(NAME GUI.${test}
+    COMMAND "${PARAVIEW_EXECUTABLE}" --dr
+      "--plugin-search-paths=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/ClothSimulation"
+      --plugins=ClothSimulation
+      "--test-directory=${CMAKE_BINARY_DIR}/Testing/Temporary"
+      "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/${test}.xml"
+      "--test-baseline=${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/${test}.png"
+      --exit)
+  set_tests_properties(GUI.${test} PROPERTIES LABELS "gui" TIMEOUT 300)
+endforeach ()

@@ -118,6 +118,7 @@ vtkSmartPointer<vtkClothSimulation> sheet()
 {
   auto source = vtkSmartPointer<vtkClothSimulation>::New();
   source->SetScene(vtkClothSimulation::SCENE_SHEET);
+  source->SetMaterial(vtkClothSimulation::MATERIAL_CUSTOM); // the fabric these checks are written for
   source->SetResolution(17, 17);
   source->SetSpacing(1.0 / 32); // a 0.5 m sheet
   source->SetViscousDamping(3.0);

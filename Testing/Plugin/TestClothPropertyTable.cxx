@@ -341,6 +341,7 @@ void checkEnums()
     { ParameterId::Scene, "table-drape", V::SCENE_TABLE_DRAPE, int(cloth::SceneKind::TableDrape) },
     { ParameterId::Scene, "cusick", V::SCENE_CUSICK, int(cloth::SceneKind::Cusick) },
     { ParameterId::Scene, "sheet", V::SCENE_SHEET, int(cloth::SceneKind::Sheet) },
+    { ParameterId::Scene, "double-tray", V::SCENE_DOUBLE_TRAY, int(cloth::SceneKind::DoubleTray) },
     { ParameterId::Pinning, "none", V::PIN_NONE, int(cloth::Pinning::None) },
     { ParameterId::Pinning, "corners", V::PIN_TOP_CORNERS, int(cloth::Pinning::TopCorners) },
     { ParameterId::Pinning, "edge", V::PIN_TOP_EDGE, int(cloth::Pinning::TopEdge) },

@@ -18,6 +18,8 @@
 int TestClothSimulationImage(int argc, char* argv[])
 {
   vtkNew<vtkClothSimulation> cloth;
+  cloth->SetScene(vtkClothSimulation::SCENE_HANGING); // the baseline's scene and fabric
+  cloth->SetMaterial(vtkClothSimulation::MATERIAL_CUSTOM);
   cloth->SetDuration(1.0);
   cloth->SetOutputInterval(0.25);
   if (!cloth->UpdateTimeStep(1.0))

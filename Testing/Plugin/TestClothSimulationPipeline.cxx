@@ -29,9 +29,20 @@ using namespace pipeline_test;
 namespace
 {
 
-vtkSmartPointer<vtkClothSimulation> smallSource()
+/// A source whose every other property is its default: the hanging cloth of
+/// the Custom fabric, which these checks are written for (the defaults are a
+/// cotton drape).
+vtkSmartPointer<vtkClothSimulation> customHanging()
 {
   auto source = vtkSmartPointer<vtkClothSimulation>::New();
+  source->SetScene(vtkClothSimulation::SCENE_HANGING);
+  source->SetMaterial(vtkClothSimulation::MATERIAL_CUSTOM);
+  return source;
+}
+
+vtkSmartPointer<vtkClothSimulation> smallSource()
+{
+  auto source = customHanging();
   source->SetResolution(17, 17);
   source->SetSpacing(1.0 / 16);
   source->SetDuration(0.5);
@@ -249,7 +260,7 @@ void testWaveScene()
 {
   // The wave-to-plane sheet flattens (elastic bending, no loop): its deviation
   // from flat, reported as field data, shrinks.
-  auto source = vtkSmartPointer<vtkClothSimulation>::New();
+  auto source = customHanging();
   source->SetScene(vtkClothSimulation::SCENE_WAVE);
   source->SetResolution(17, 3);
   source->SetSpacing(0.005);
@@ -368,7 +379,7 @@ void testCantileverScene()
   const double rigidity = k * 9.80665e-5;        // N m
   const double expected = std::cbrt(rigidity / (density * 9.81));
   const int segments = 16;
-  auto source = vtkSmartPointer<vtkClothSimulation>::New();
+  auto source = customHanging();
   source->SetScene(vtkClothSimulation::SCENE_CANTILEVER);
   source->SetResolution(segments + 2, 3);
   source->SetSpacing(2.0 * expected / segments);
@@ -397,7 +408,7 @@ void testKesScenes()
   // The virtual KES bending test of the Cotton preset through the pipeline: the
   // loop grows on port 1 as time goes on, the reading appears once the cycle is
   // complete and gives cotton's B and 2HB back; time going back rebuilds.
-  auto source = vtkSmartPointer<vtkClothSimulation>::New();
+  auto source = customHanging();
   source->SetScene(vtkClothSimulation::SCENE_KES_BENDING_WEFT);
   source->SetMaterial(vtkClothSimulation::MATERIAL_COTTON);
   source->SetResolution(9, 5);
@@ -441,7 +452,7 @@ void testKesScenes()
   CHECK(std::abs(field(source, "2HG5") - field(source, "2HG")) < 0.01, "one shear width");
 
   // Too few particles along the bent yarns: named, empty output.
-  auto bad = vtkSmartPointer<vtkClothSimulation>::New();
+  auto bad = customHanging();
   ErrorLog log(bad);
   bad->SetScene(vtkClothSimulation::SCENE_KES_BENDING_WARP);
   bad->SetResolution(5, 2);

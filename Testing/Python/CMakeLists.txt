@@ -1,7 +1,8 @@
 # pvpython tests: the plugin as a ParaView user scripts it. Run under xvfb-run -a
 # (the play test renders).
 find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
-foreach (test IN ITEMS TestClothPlay TestClothBadInput TestClothKesLoop TestClothIntegrators TestClothObstacles)
+foreach (test IN ITEMS TestClothPlay TestClothBadInput TestClothKesLoop TestClothIntegrators TestClothObstacles
+    TestClothDefaultScene)
   add_test(NAME Python.${test}
     COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py" "${CLOTH_PLUGIN_LIBRARY}")
@@ -9,18 +10,19 @@ foreach (test IN ITEMS TestClothPlay TestClothBadInput TestClothKesLoop TestClot
     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}")
 endforeach ()
 
-# The main job's output, small: clothsim writes a series, pvpython reads it back.
+# The main job's output (the default scene), small: clothsim writes a series
+# and the scene's obstacles, pvpython reads them back.
 set(series_dir "${CMAKE_BINARY_DIR}/Testing/Temporary/clothsim")
 add_test(NAME Apps.ClothsimWritesSeries
   COMMAND "${CMAKE_COMMAND}"
     -DCOMMAND=$<TARGET_FILE:clothsim>
-    "-DARGS=--resolution;17;17;--spacing;0.0625;--duration;0.2;--output-interval;0.05;--quiet;--output;${series_dir}/hanging.pvd"
+    "-DARGS=--resolution;17;17;--spacing;0.0625;--duration;0.2;--output-interval;0.05;--quiet;--output;${series_dir}/drape.pvd"
     -DSTDOUT=${series_dir}/summary.json
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunToFile.cmake")
 set_tests_properties(Apps.ClothsimWritesSeries PROPERTIES FIXTURES_SETUP clothsim_series)
 add_test(NAME Python.TestClothsimOutput
   COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestClothsimOutput.py"
-    "${series_dir}/hanging.pvd" "${series_dir}/summary.json")
+    "${series_dir}/drape.pvd" "${series_dir}/summary.json")
 set_tests_properties(Python.TestClothsimOutput PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
   FIXTURES_REQUIRED clothsim_series)
@@ -68,6 +70,22 @@ add_test(NAME Apps.ClothsimRejectsUnknownIntegrator COMMAND clothsim --integrato
 set_tests_properties(Apps.ClothsimRejectsUnknownIntegrator PROPERTIES PASS_REGULAR_EXPRESSION
   "unknown integrator 'verlet' \\(available: explicit-euler, semi-implicit-euler, leapfrog, rk4, implicit-euler-newton\\)")
 
+# The example state files load and run to their last time.
+add_test(NAME Python.ExampleStates
+  COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestExampleStates.py"
+    "${CLOTH_PLUGIN_LIBRARY}" "${CMAKE_SOURCE_DIR}/Data/examples")
+set_tests_properties(Python.ExampleStates PROPERTIES LABELS "example"
+  ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}" PASS_REGULAR_EXPRESSION "all checks passed")
+
+# The README's pictures: the script still renders every one of them, on coarse
+# grids (checked only to be drawn, not against the committed full-size ones).
+find_program(PVBATCH_EXECUTABLE pvbatch REQUIRED)
+add_test(NAME Python.RenderPictures
+  COMMAND "${PVBATCH_EXECUTABLE}" --force-offscreen-rendering "${CMAKE_SOURCE_DIR}/scripts/render-pictures.py"
+    "${CLOTH_PLUGIN_LIBRARY}" "${CMAKE_BINARY_DIR}/Testing/Temporary/pictures" --coarse)
+set_tests_properties(Python.RenderPictures PROPERTIES LABELS "example"
+  PASS_REGULAR_EXPRESSION "wrote .*kes-loop.png" FAIL_REGULAR_EXPRESSION "empty or missing")
+
 # The shipped example script keeps working (documentation, not physics).
 add_test(NAME Python.ExampleC0Study
   COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Data/examples/c0_study.py"
@@ -79,17 +97,17 @@ set_tests_properties(Python.ExampleC0Study PROPERTIES LABELS "example"
 # k = B = 0.20394 gf cm^2/cm (2e-5 N m) and w = 0.2 kg/m^2, c = 0.02168 m; the 24-segment strip gives
 # 0.0214 m (within 2 %; the regex accepts 0.0195 to 0.0239, i.e. 10 %).
 add_test(NAME Apps.ClothsimCantilever
-  COMMAND clothsim --scene cantilever --k-bending 0.20394 0.20394 --threads 1)
+  COMMAND clothsim --scene cantilever --preset custom --k-bending 0.20394 0.20394 --threads 1)
 set_tests_properties(Apps.ClothsimCantilever PROPERTIES PASS_REGULAR_EXPRESSION
   "\"bending_length_m\": 0\\.0(19[5-9]|2[0-2][0-9]|23[0-9])[0-9]*, \"expected_bending_length_m\": 0\\.0216[0-9]*, \"converged\": true")
 # The default overhang follows the gravity in use: under g = 3 m/s^2 the strip is
 # 2 (B/(W g))^(1/3) = 6.44 cm long and droops to the standard's ~41.5 degrees
 # (43.9 at 24 segments) again; an overhang sized for 9.81 would droop far less.
 add_test(NAME Apps.ClothsimCantileverOverhangFollowsGravity
-  COMMAND clothsim --scene cantilever --k-bending 0.20394 0.20394 --gravity 0 0 -3 --threads 1)
+  COMMAND clothsim --scene cantilever --preset custom --k-bending 0.20394 0.20394 --gravity 0 0 -3 --threads 1)
 set_tests_properties(Apps.ClothsimCantileverOverhangFollowsGravity PROPERTIES PASS_REGULAR_EXPRESSION
   "\"overhang_m\": 0\\.0643[0-9]*.*\"tip_angle_deg\": 4[0-6]\\.[0-9]*.*\"expected_bending_length_m\": 0\\.0321[0-9]*")
-add_test(NAME Apps.ClothsimCantileverNeedsRigidity COMMAND clothsim --scene cantilever)
+add_test(NAME Apps.ClothsimCantileverNeedsRigidity COMMAND clothsim --scene cantilever --preset custom)
 set_tests_properties(Apps.ClothsimCantileverNeedsRigidity PROPERTIES PASS_REGULAR_EXPRESSION
   "kBending \\(weft\\) must be > 0")
 

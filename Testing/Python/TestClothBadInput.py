@@ -30,7 +30,7 @@ cases = {
     "M": (1.0, [NAN, -1.0]),
     "F": (1.0, [NAN, -1.0]),
     "ViscousDamping": (0.0, [NAN, -1.0]),
-    "Scene": (0, [10, -1]),
+    "Scene": (0, [11, -1]),
     "Thickness": (0.005, [NAN, -1.0, 0.0]),
     "Friction": ([0.3, 0.25], [[NAN, 0.0], [-1.0, 0.0], [0.3, 0.5]]),
     "Restitution": (0.0, [NAN, -0.5, 1.5]),
@@ -41,7 +41,8 @@ cases = {
     "MaterialFile": ("", ["/nonexistent/fabric.kes"]),
 }
 
-cloth = ClothSimulation(Resolution=[17, 17], Spacing=1.0 / 16, Duration=0.2, OutputInterval=0.1)
+cloth = ClothSimulation(Scene="Hanging Cloth", Material="Custom", Resolution=[17, 17], Spacing=1.0 / 16, Duration=0.2,
+                        OutputInterval=0.1)
 for name, (good, bad_values) in cases.items():
     for bad in bad_values:
         with support.CapturedErrors() as errors:

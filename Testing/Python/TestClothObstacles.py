@@ -19,7 +19,7 @@ def field(data, name):
 
 # A sheet dropped on a Sphere source (ParaView's own, 32 x 32 facets).
 sphere = Sphere(Center=[0.0, 0.0, -0.13], Radius=0.12, ThetaResolution=32, PhiResolution=32)
-cloth = ClothSimulation(Obstacles=[sphere], Scene="Horizontal Sheet", Resolution=[17, 17], Spacing=1.0 / 32,
+cloth = ClothSimulation(Obstacles=[sphere], Scene="Horizontal Sheet", Material="Custom", Resolution=[17, 17], Spacing=1.0 / 32,
                         ViscousDamping=3.0, C3=0.6, Duration=1.5, OutputInterval=0.1)
 checks.check(cloth.Thickness == 0.005 and list(cloth.Friction) == [0.3, 0.25],
              "Thickness and Friction default to 5 mm and (0.3, 0.25)")
@@ -59,7 +59,7 @@ for k in range(moved.GetNumberOfPoints()):
     moved.SetPoint(k, x, y, -0.02 + 0.2 * t)
 result.SetPoints(moved)
 """
-carried = ClothSimulation(Obstacles=[lift], Scene="Horizontal Sheet", Resolution=[9, 9], Spacing=1.0 / 16,
+carried = ClothSimulation(Obstacles=[lift], Scene="Horizontal Sheet", Material="Custom", Resolution=[9, 9], Spacing=1.0 / 16,
                           ViscousDamping=3.0, Duration=1.0, OutputInterval=0.1)
 with support.CapturedErrors() as errors:
     carried.UpdatePipeline(1.0)

@@ -9,7 +9,8 @@ support.load_plugin()  # before the import below, so it brings ClothSimulation a
 from paraview.simple import *  # noqa: E402,F403
 checks = support.Checks()
 
-cloth = ClothSimulation(Resolution=[17, 17], Spacing=1.0 / 16, Duration=1.0, OutputInterval=0.05)
+cloth = ClothSimulation(Scene="Hanging Cloth", Material="Custom", Resolution=[17, 17], Spacing=1.0 / 16, Duration=1.0,
+                        OutputInterval=0.05)
 cloth.C0 = 1500.0
 view = CreateRenderView()
 Show(cloth, view)

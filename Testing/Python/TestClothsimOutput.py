@@ -1,11 +1,12 @@
 """pvpython opens the .pvd series clothsim wrote (the main job's output): every
 output time is there, with the arrays and field data of the source, and the
-last frame matches clothsim's JSON summary."""
+last frame matches clothsim's JSON summary; the scene's ball is written beside
+it, and the sheet rests on it."""
 import json
 import sys
 
 from paraview import servermanager
-from paraview.simple import PVDReader, UpdatePipeline
+from paraview.simple import PVDReader, UpdatePipeline, XMLPolyDataReader
 
 import ClothTestSupport as support
 
@@ -26,4 +27,13 @@ for name in ("Velocity", "Force", "Strain", "Pinned"):
 steps = data.GetFieldData().GetArray("StepCount").GetValue(0)
 checks.check(steps == summary["steps"], "StepCount %d vs %d" % (steps, summary["steps"]))
 checks.check(abs(data.GetBounds()[4] - summary["min_z"]) < 1e-8 * abs(summary["min_z"]), "min z matches")
+
+# The default scene's ball: a sphere of a quarter of the sheet's width at the
+# origin, which the draped sheet's centre lies on.
+ball = XMLPolyDataReader(FileName=[summary["obstacles"]])
+UpdatePipeline(proxy=ball)
+bounds = servermanager.Fetch(ball).GetBounds()
+checks.check(summary["scene"] == "sphere-drape" and abs(bounds[5] - 0.25) < 1e-3,
+             "the ball, radius 0.25 m, written beside the series: bounds %s" % (bounds,))
+checks.check(data.GetBounds()[5] < 0.25 + 0.01 and data.GetBounds()[5] > 0.25, "the sheet rests on the ball")
 checks.finish()
