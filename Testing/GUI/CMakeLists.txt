@@ -49,3 +49,20 @@ foreach (test IN ITEMS ClothFirstView ClothDefaultScenePlay)
       --exit)
   set_tests_properties(GUI.${test} PROPERTIES LABELS "gui" TIMEOUT 300)
 endforeach ()
+
+# Each example state opens in the GUI with the plugin loaded and plays to its
+# last frame (Duration / OutputInterval).
+foreach (state_frames IN ITEMS "sphere-drape-obstacles-input;50" "cusick-drape;30" "kes-bending-loop;100")
+  list(GET state_frames 0 state)
+  list(GET state_frames 1 last_frame)
+  configure_file(ClothExampleStatePlay.xml.in "${CMAKE_CURRENT_BINARY_DIR}/${state}-play.xml" @ONLY)
+  add_test(NAME GUI.ExampleState.${state}
+    COMMAND "${PARAVIEW_EXECUTABLE}" --dr
+      "--plugin-search-paths=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/ClothSimulation"
+      --plugins=ClothSimulation
+      "--state=${CMAKE_SOURCE_DIR}/Data/examples/${state}.pvsm"
+      "--test-directory=${CMAKE_BINARY_DIR}/Testing/Temporary"
+      "--test-script=${CMAKE_CURRENT_BINARY_DIR}/${state}-play.xml"
+      --exit)
+  set_tests_properties(GUI.ExampleState.${state} PROPERTIES LABELS "gui" TIMEOUT 300)
+endforeach ()
