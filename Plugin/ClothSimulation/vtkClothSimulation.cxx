@@ -20,6 +20,7 @@
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -41,6 +42,24 @@ struct vtkClothSimulation::vtkInternals
   vtkTimeStamp BuildTime; // when Simulation or KesTest was built from the properties
   vtkTimeStamp InputsChanged; // the last RequestInformation: something upstream changed
   vtkClothObstacleTracker Obstacles;
+  vtkNew<vtkPolyData> SceneObstacleSurfaces; // port 2, as last drawn
+  vtkTimeStamp SurfacesDrawn;
+
+  /// Port 2: the scene's obstacles, drawn again only after a rebuild or while
+  /// one of them moves (drawing the trays costs about 0.14 s, far more than a
+  /// frame of a small cloth).
+  void DrawSceneObstacles(vtkPolyData* output)
+  {
+    const cloth::ObstacleSet& obstacles = this->Simulation->sceneObstacles();
+    const bool moving = std::any_of(obstacles.begin(), obstacles.end(),
+      [](const std::shared_ptr<cloth::Obstacle>& o) { return o->speedMax() > 0.0; });
+    if (moving || this->SurfacesDrawn < this->BuildTime)
+    {
+      cloth::fillObstacleOutput(obstacles, this->SceneObstacleSurfaces);
+      this->SurfacesDrawn.Modified();
+    }
+    output->ShallowCopy(this->SceneObstacleSurfaces);
+  }
 
   /// After a successful rebuild: the loop fit it used (points > 0), and when.
   void Rebuilt(const cloth::KesLoopFit& fit)
@@ -240,7 +259,7 @@ int vtkClothSimulation::RequestData(
   cloth::fillClothOutput(sim.state(), sim.forces(), sim.summary(), sim.model(), this->Scene, output);
   cloth::addContactReport(sim, cloth::sceneParameters(this), output);
   cloth::addIntegratorReport(sim, output->GetFieldData());
-  cloth::fillObstacleOutput(sim.sceneObstacles(), obstacles);
+  this->Internals->DrawSceneObstacles(obstacles);
   if (target < time)
   {
     request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);

@@ -1,7 +1,8 @@
 """The default scene as a script sees it: a real fabric (Cotton) dropped onto
 the scene's ball, which is on the Obstacles output port; between the first and
 the last output time the cloth's bounds change by more than 10 % of its size
-(it falls and drapes), and it ends on the ball, not through it. On a coarse grid
+(it falls and drapes), and it ends on the ball, not through it; another scene
+brings its own obstacles to the port. On a coarse grid
 over the default 1 m sheet; the GUI tests check the same scene on screen."""
 import ClothTestSupport as support
 
@@ -28,4 +29,12 @@ checks.check(ball.GetNumberOfPoints() > 0, "the ball is on the Obstacles port")
 top = ball.GetBounds()[5]
 checks.check(abs(ball.GetBounds()[1] - 0.25) < 1e-3 and abs(top - 0.25) < 1e-3, "a ball of radius 0.25 m at the origin")
 checks.check(top < last[5] < top + 2 * cloth.Thickness, "the sheet's top rests on the ball: %.4f m" % last[5])
+
+# Port 2 follows a change of scene (it is drawn once per build): the trays of
+# the Double Tray span 0.4 of the 1 m sheet's width either side, tops at z = 0.
+cloth.Scene = "Double Tray"
+cloth.UpdatePipeline(times[1])
+trays = servermanager.Fetch(cloth, idx=2).GetBounds()
+# (The points are floats: 1e-6 m.)
+checks.check(abs(trays[1] - 0.4) < 1e-6 and abs(trays[5]) < 1e-6, "the trays replace the ball: %s" % (trays,))
 checks.finish()
