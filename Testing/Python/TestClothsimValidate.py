@@ -3,11 +3,14 @@ coarse grid: every fabric is run and settles, the reported mean absolute
 error and rank correlation are those of the reported rows (recomputed here),
 and scripts/plot-validation.py turns the report into a PNG."""
 import json
+import os
 import subprocess
 import sys
-
-import os
 import tempfile
+
+# The example's Spearman (plain Python), against clothsim's C++ figure.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Data", "examples"))
+from rank_correlation import spearman  # noqa: E402
 
 clothsim, table, plot = sys.argv[1], sys.argv[2], sys.argv[3]
 run = subprocess.run([clothsim, "--validate", table, "--resolution", "15", "15", "--check-resolution", "11",
@@ -29,26 +32,7 @@ check(report["fabric_count"] == 3 and report["settled_count"] == 3, "all three r
 check(all(0.0 < r["simulated_dc"] < 1.0 and 0.0 < r["check_dc"] < 1.0 for r in rows), "DCs in (0, 1): %r" % rows)
 mae = sum(abs(r["simulated_dc"] - r["measured_dc"]) for r in rows) / len(rows)
 check(abs(mae - report["mean_absolute_error"]) < 1e-8, "MAE %r, recomputed %r" % (report["mean_absolute_error"], mae))
-
-
-def ranks(values):
-    order = sorted(range(len(values)), key=lambda k: values[k])
-    result = [0.0] * len(values)
-    first = 0
-    while first < len(order):
-        last = first
-        while last + 1 < len(order) and values[order[last + 1]] == values[order[first]]:
-            last += 1
-        for k in range(first, last + 1):
-            result[order[k]] = (first + last) / 2.0 + 1.0
-        first = last + 1
-    return result
-
-
-a, b = ranks([r["simulated_dc"] for r in rows]), ranks([r["measured_dc"] for r in rows])
-ma, mb = sum(a) / len(a), sum(b) / len(b)
-rho = sum((x - ma) * (y - mb) for x, y in zip(a, b)) / (
-    sum((x - ma) ** 2 for x in a) * sum((y - mb) ** 2 for y in b)) ** 0.5
+rho = spearman([r["simulated_dc"] for r in rows], [r["measured_dc"] for r in rows])
 check(abs(rho - report["rank_correlation"]) < 1e-8, "rank correlation %r, recomputed %r" % (report["rank_correlation"], rho))
 # The scatter plot of the report.
 with tempfile.TemporaryDirectory() as folder:
