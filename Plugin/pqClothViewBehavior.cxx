@@ -2,8 +2,8 @@
 #include "pqClothViewBehavior.h"
 
 #include "pqApplicationCore.h"
-#include "pqObjectBuilder.h"
 #include "pqDataRepresentation.h"
+#include "pqObjectBuilder.h"
 #include "pqOutputPort.h"
 #include "pqPipelineSource.h"
 #include "pqRenderView.h"
@@ -24,7 +24,6 @@
 #include <QPointer>
 #include <QTimer>
 
-#include <cmath>
 #include <cstring>
 
 namespace

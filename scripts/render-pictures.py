@@ -60,8 +60,7 @@ def show_scene(source, view, strain_range):
     frame, so the pictures compare), and the scene's obstacles in grey."""
     cloth = simple.Show(simple.OutputPort(source, 0), view)
     lut = strain_colouring(cloth, view, strain_range, grow=False)
-    lut.ApplyPreset("Viridis (matplotlib)", True)
-    lut.RescaleTransferFunction(*strain_range)
+    lut.ApplyPreset("Viridis (matplotlib)", True)  # True: over the range just set
     bar = simple.GetScalarBar(lut, view)
     bar.Title = "Strain"
     bar.ComponentTitle = ""
