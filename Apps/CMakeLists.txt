@@ -1,6 +1,6 @@
 # clothsim: headless runner over the same vtkClothSimulation source the GUI uses,
-# writing a .pvd time series with ParaView's vtkXMLPVDWriter.
-add_executable(clothsim clothsim.cxx ClothsimOptions.cxx ClothsimReport.cxx ClothsimRun.cxx)
+# writing a .pvd time series frame by frame (ClothsimSeries.h).
+add_executable(clothsim clothsim.cxx ClothsimOptions.cxx ClothsimReport.cxx ClothsimRun.cxx ClothsimSeries.cxx)
 target_link_libraries(clothsim PRIVATE
   ClothSimulation::vtkClothSimulation
   ParaView::VTKExtensionsIOCore

@@ -1,6 +1,8 @@
 // clothsim's JSON figures and the KES loop it writes.
 #include "ClothsimReport.h"
 
+#include "ClothsimSeries.h"
+
 #include "SimulationParameters.h"
 #include "vtkClothFieldNames.h"
 #include "vtkClothSimulation.h"
@@ -11,7 +13,6 @@
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
-#include "vtkXMLPolyDataWriter.h"
 
 #include <cmath>
 #include <cstdio>
@@ -232,17 +233,7 @@ std::string writeLoop(const Options& options, vtkTable* table, bool bending)
 std::string writeObstacles(const Options& options, vtkPolyData* obstacles)
 {
   const std::string path = besideOutput(options, "-obstacles.vtp");
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetInputData(obstacles);
-  writer->SetFileName(path.c_str());
-  writer->SetDataModeToAppended();
-  writer->SetCompressorTypeToZLib();
-  if (writer->Write() == 0)
-  {
-    std::cerr << "clothsim: cannot write " << path << "\n";
-    return "";
-  }
-  return path;
+  return writePolyData(obstacles, path) ? path : std::string();
 }
 
 /// The KES reading of the last output, in KES units.

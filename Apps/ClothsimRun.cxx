@@ -2,6 +2,7 @@
 #include "ClothsimRun.h"
 
 #include "ClothsimReport.h"
+#include "ClothsimSeries.h"
 
 #include "CantileverInstrument.h"
 #include "CusickInstrument.h"
@@ -14,11 +15,11 @@
 #include "vtkClothSimulationParameters.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkExecutive.h"
 #include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkXMLPVDWriter.h"
 
 #include <algorithm>
 #include <chrono>
@@ -91,41 +92,21 @@ std::vector<double> outputTimes(vtkClothSimulation* source)
   return std::vector<double>(times, times + count);
 }
 
-/// Creates the folder the .pvd goes in; false, with a message, when it cannot.
-bool createOutputFolder(const std::string& output)
+/// Simulates through every output time, writing each frame when `writer` is
+/// given; false at the first failure (the frames before it stay written).
+bool simulateSeries(const std::vector<double>& times, vtkClothSimulation* source, SeriesWriter* writer)
 {
-  std::filesystem::path out(output);
-  if (out.has_parent_path())
+  if (writer && !writer->open())
   {
-    std::error_code ec;
-    std::filesystem::create_directories(out.parent_path(), ec);
-    if (ec)
-    {
-      std::cerr << "clothsim: cannot create " << out.parent_path() << ": " << ec.message() << "\n";
-      return false;
-    }
+    return false;
   }
-  return true;
-}
-
-/// Simulates through every output time, writing each to the .pvd; false on failure.
-bool writeSeries(const std::string& output, vtkClothSimulation* source)
-{
-  vtkNew<vtkXMLPVDWriter> writer;
-  writer->SetInputConnection(source->GetOutputPort());
-  writer->SetFileName(output.c_str());
-  writer->WriteAllTimeStepsOn();
-  writer->SetDataModeToAppended();
-  writer->SetCompressorTypeToZLib();
-  return writer->Write() != 0;
-}
-
-/// Simulates through every output time without writing; false on failure.
-bool stepThrough(const std::vector<double>& times, vtkClothSimulation* source)
-{
   for (double t : times)
   {
     if (!source->UpdateTimeStep(t))
+    {
+      return false;
+    }
+    if (writer && !writer->write(source->GetOutput(), t))
     {
       return false;
     }
@@ -288,6 +269,11 @@ int runSeries(const Options& options, vtkClothSimulation* source, int threads)
   callback->SetClientData(&reporter);
   source->AddObserver(vtkCommand::ErrorEvent, callback);
   source->AddObserver(vtkCommand::EndEvent, callback);
+  // The executive follows the source's own error with its "returned failure
+  // for request" dump of the pipeline request: the message above already says
+  // what failed, so an observer takes the dump and prints nothing.
+  vtkNew<vtkCallbackCommand> silence;
+  source->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, silence);
 
   source->UpdateInformation();
   if (reporter.failed)
@@ -297,19 +283,8 @@ int runSeries(const Options& options, vtkClothSimulation* source, int threads)
   reporter.times = outputTimes(source);
 
   const auto start = std::chrono::steady_clock::now();
-  bool ok = true;
-  if (options.write)
-  {
-    if (!createOutputFolder(options.output))
-    {
-      return 1;
-    }
-    ok = writeSeries(options.output, source);
-  }
-  else
-  {
-    ok = stepThrough(reporter.times, source);
-  }
+  SeriesWriter writer(options.output);
+  const bool ok = simulateSeries(reporter.times, source, options.write ? &writer : nullptr);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!ok || reporter.failed)
   {

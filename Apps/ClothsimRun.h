@@ -12,7 +12,8 @@ class vtkClothSimulation;
 namespace clothsim
 {
 
-/// Applies --threads; the number of threads the run uses.
+/// Applies --threads; the number of threads the run uses. Throws
+/// std::invalid_argument beyond cloth::MaxThreads.
 int useThreads(const Options& options);
 
 /// Fits the KES loop CSV at `path` and prints the fit.

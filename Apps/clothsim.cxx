@@ -10,6 +10,7 @@
 #include "vtkNew.h"
 
 #include <iostream>
+#include <stdexcept>
 
 int main(int argc, char* argv[])
 {
@@ -33,7 +34,16 @@ int main(int argc, char* argv[])
   {
     return clothsim::fitLoop(options.fitLoop);
   }
-  const int threads = clothsim::useThreads(options);
+  int threads = 0;
+  try
+  {
+    threads = clothsim::useThreads(options);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    std::cerr << "clothsim: error: --threads: " << e.what() << "\n";
+    return 1;
+  }
   if (!options.validate.empty())
   {
     return clothsim::runValidation(options, source, threads);

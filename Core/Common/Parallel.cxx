@@ -4,6 +4,7 @@
 
 #include <sched.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -11,6 +12,9 @@
 #include <exception>
 #include <memory>
 #include <mutex>
+#include <stdexcept>
+#include <string>
+#include <system_error>
 #include <thread>
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -43,7 +47,7 @@ int defaultThreadCount()
     const long value = std::strtol(env, &end, 10);
     if (end != env && value > 0)
     {
-      return static_cast<int>(value < 1024 ? value : 1024);
+      return static_cast<int>(value < MaxThreads ? value : MaxThreads);
     }
   }
   // The cores this process may run on (a container's or taskset's limit).
@@ -144,11 +148,8 @@ public:
     bool notify = false;
     {
       std::lock_guard<std::mutex> lock(Mutex);
-      while (static_cast<int>(Helpers.size()) < job->helpers)
-      {
-        const int index = static_cast<int>(Helpers.size());
-        Helpers.emplace_back([this, index] { helperLoop(index); });
-      }
+      startHelpers(job->helpers);
+      job->helpers = std::min(job->helpers, static_cast<int>(Helpers.size()));
       Current = job;
       Generation.fetch_add(1, std::memory_order_release);
       notify = Sleepers > 0;
@@ -183,6 +184,25 @@ public:
 
 private:
   Pool() { Threads.store(defaultThreadCount()); }
+
+  /// Starts helpers until there are `wanted` (Mutex held). When the system
+  /// refuses a thread (its limit on threads or memory), the pool keeps those
+  /// it has: a run on fewer threads gives the same result.
+  void startHelpers(int wanted)
+  {
+    while (static_cast<int>(Helpers.size()) < wanted)
+    {
+      const int index = static_cast<int>(Helpers.size());
+      try
+      {
+        Helpers.emplace_back([this, index] { helperLoop(index); });
+      }
+      catch (const std::system_error&)
+      {
+        return;
+      }
+    }
+  }
 
   void helperLoop(int index)
   {
@@ -236,6 +256,12 @@ private:
 
 void setThreadCount(int threads)
 {
+  if (threads < 1 || threads > MaxThreads)
+  {
+    throw std::invalid_argument("the thread count must be between 1 and " + std::to_string(MaxThreads) +
+      " (got " + std::to_string(threads) + "; this machine has " +
+      std::to_string(std::thread::hardware_concurrency()) + " cores)");
+  }
   Pool::instance().setThreads(threads);
 }
 

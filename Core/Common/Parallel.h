@@ -21,9 +21,16 @@
 namespace cloth
 {
 
+/// The most threads Core's loops accept: far beyond any core count a run
+/// gains from, short of what starting them would exhaust (each helper reserves
+/// a stack; 100000 of them failed to start).
+constexpr int MaxThreads = 1024;
+
 /// Sets how many threads Core's loops use (the caller and threads - 1 helpers),
-/// >= 1. The default is the OMP_NUM_THREADS environment variable if it is a
-/// positive number, else the number of cores.
+/// 1 .. MaxThreads (std::invalid_argument beyond). The default is the
+/// OMP_NUM_THREADS environment variable if it is a positive number (capped at
+/// MaxThreads), else the number of cores. Where the system refuses to start
+/// a helper, the loops run on those that started.
 void setThreadCount(int threads);
 int threadCount();
 

@@ -2,13 +2,45 @@
 #include "ClothGrid.h"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
 namespace cloth
 {
 
+namespace
+{
+void requireFits(const ClothGrid& grid, const MemoryBudget& budget)
+{
+  const double particles = static_cast<double>(grid.nx) * static_cast<double>(grid.ny);
+  const double needed = particles * BytesPerParticle;
+  if (needed <= static_cast<double>(budget.bytes))
+  {
+    return;
+  }
+  const double fitting = static_cast<double>(budget.bytes) / BytesPerParticle;
+  const int side = static_cast<int>(std::floor(std::sqrt(fitting)));
+  std::ostringstream msg;
+  msg << "Resolution " << grid.nx << " x " << grid.ny << " (" << static_cast<long long>(particles)
+      << " particles) needs about "
+      << describeBytes(needed) << " of memory (" << BytesPerParticle / 1024.0 << " kB per particle); "
+      << describeBytes(static_cast<double>(budget.bytes)) << " is available, limited by " << budget.limitedBy
+      << ". At most about " << static_cast<long long>(fitting) << " particles fit";
+  if (side >= 2)
+  {
+    msg << ", e.g. " << side << " x " << side;
+  }
+  throw std::invalid_argument(msg.str());
+}
+} // namespace
+
 void validateGrid(const ClothGrid& grid)
+{
+  validateGrid(grid, availableMemory());
+}
+
+void validateGrid(const ClothGrid& grid, const MemoryBudget& budget)
 {
   if (grid.nx < 2 || grid.ny < 2)
   {
@@ -21,6 +53,7 @@ void validateGrid(const ClothGrid& grid)
     throw std::invalid_argument(
       "Spacing must be a positive, finite length in m (got " + std::to_string(grid.spacing) + ")");
   }
+  requireFits(grid, budget);
 }
 
 std::vector<double> particleMasses(const ClothGrid& grid, double arealDensity)

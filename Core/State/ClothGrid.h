@@ -3,6 +3,8 @@
 // "east" is j+1), rest spacing sigma. Particle (i, j) is stored at i * nx + j.
 #pragma once
 
+#include "MemoryBudget.h"
+
 #include <cstddef>
 #include <vector>
 
@@ -24,8 +26,18 @@ struct ClothGrid
   double area() const { return (nx - 1) * spacing * (ny - 1) * spacing; }
 };
 
+/// Memory a run needs per particle, bytes, the most demanding way: the
+/// semi-implicit integrator with self-collision measured 6.4 kB per particle at
+/// 513 x 513 (peak resident set less the process's own 50 MB; the Newton
+/// integrator 4.4 kB), with room for the output arrays and the roll-back copy.
+constexpr double BytesPerParticle = 8192.0;
+
 /// Throws std::invalid_argument naming the problem when the grid cannot carry the
-/// model (fewer than 2 particles in a direction, non-finite or non-positive sigma).
+/// model (fewer than 2 particles in a direction, non-finite or non-positive sigma)
+/// or would need more memory than `budget` (BytesPerParticle each; the message
+/// gives the need, what is available and the largest square grid that fits).
+void validateGrid(const ClothGrid& grid, const MemoryBudget& budget);
+/// The same against this process's availableMemory().
 void validateGrid(const ClothGrid& grid);
 
 /// Particle masses m = w a (section 3.4): a = sigma^2 inside, sigma^2/2 on edges,

@@ -44,3 +44,27 @@ TEST(ClothGrid, RejectsDegenerateGrids)
   EXPECT_THROW(validateGrid(ClothGrid{ 10, 10, std::nan("") }), std::invalid_argument);
   EXPECT_NO_THROW(validateGrid(ClothGrid{ 2, 2, 0.01 }));
 }
+
+TEST(ClothGrid, RefusesGridsBeyondTheMemoryBudget)
+{
+  const MemoryBudget oneGigabyte{ 1000000000ULL, "a test budget" };
+  // 1e9 / 8192 = 122070 particles fit: 349 x 349 does, 350 x 350 does not.
+  EXPECT_NO_THROW(validateGrid(ClothGrid{ 349, 349, 0.01 }, oneGigabyte));
+  try
+  {
+    validateGrid(ClothGrid{ 3000, 3000, 0.01 }, oneGigabyte);
+    FAIL() << "a 3000 x 3000 grid fits a 1 GB budget";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("3000 x 3000"), std::string::npos) << what;
+    EXPECT_NE(what.find("73.7 GB"), std::string::npos) << what;
+    EXPECT_NE(what.find("a test budget"), std::string::npos) << what;
+    EXPECT_NE(what.find("e.g. 349 x 349"), std::string::npos) << what;
+  }
+  // The largest int resolution overflows no count on the way to the refusal.
+  EXPECT_THROW(validateGrid(ClothGrid{ 2147483647, 2147483647, 0.01 }, oneGigabyte), std::invalid_argument);
+  // This machine cannot hold 100000 x 100000 (1e10 particles, 82 TB).
+  EXPECT_THROW(validateGrid(ClothGrid{ 100000, 100000, 0.01 }), std::invalid_argument);
+}

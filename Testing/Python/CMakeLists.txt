@@ -161,6 +161,10 @@ add_test(NAME Apps.ClothsimValidate
     "${CMAKE_SOURCE_DIR}/Testing/Data/validation/three-fabrics.csv"
     "${CMAKE_SOURCE_DIR}/scripts/plot-validation.py")
 
+# Runs that cannot go on end at once with one clear message (issue 16).
+add_test(NAME Apps.ClothsimBadRunsFailFast
+  COMMAND "${SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestClothsimBadRuns.py" $<TARGET_FILE:clothsim>)
+
 # The pvpython drape validation example reads what clothsim --validate reads.
 add_test(NAME Python.ExampleDrapeValidation
   COMMAND "${SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestExampleDrapeValidation.py" "${PVPYTHON_EXECUTABLE}"
