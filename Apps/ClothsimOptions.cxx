@@ -199,7 +199,7 @@ void applyProperties(const std::vector<std::unique_ptr<PropertyOption>>& propert
     }
     if (property->parameter->type == cloth::ParameterType::File)
     {
-      source->SetMaterialFile(property->values.back().c_str());
+      cloth::setPropertyText(source, *property->parameter, property->values.back());
       continue;
     }
     cloth::setPropertyValues(source, *property->parameter, propertyValues(*property));
@@ -311,7 +311,44 @@ void settleRunOptions(const CLI::App& app, const RunText& text, Options& options
   }
 }
 
+/// Checkpoints belong to the time series of Simulation: --checkpoint-interval
+/// writes beside the .pvd unless --checkpoint says where; the instruments
+/// (cantilever, KES, --settle, --validate) have none.
+void settleCheckpointOptions(const Options& options, vtkClothSimulation* source)
+{
+  const bool checkpointing = source->GetCheckpointInterval() > 0.0;
+  const bool resuming = source->GetResumeFrom() != nullptr;
+  if (!checkpointing && !resuming)
+  {
+    return;
+  }
+  if (options.scene == "cantilever" || options.scene.rfind("kes-", 0) == 0 || options.settle ||
+    !options.validate.empty())
+  {
+    throw UsageError("--checkpoint-interval and --resume are for the time series; the cantilever, KES, --settle "
+                     "and --validate runs have no checkpoints");
+  }
+  if (checkpointing && !source->GetCheckpointFile())
+  {
+    if (!options.write)
+    {
+      throw UsageError("--checkpoint-interval needs --checkpoint FILE, or an --output to write it beside");
+    }
+    source->SetCheckpointFile(besideOutput(options, ".ckp").c_str());
+  }
+}
+
 } // namespace
+
+std::string besideOutput(const Options& options, const char* suffix)
+{
+  std::string path = options.output;
+  if (path.size() > 4 && path.compare(path.size() - 4, 4, ".pvd") == 0)
+  {
+    path.resize(path.size() - 4);
+  }
+  return path + suffix;
+}
 
 Options parseCommandLine(int argc, char* argv[], vtkClothSimulation* source)
 {
@@ -341,6 +378,7 @@ Options parseCommandLine(int argc, char* argv[], vtkClothSimulation* source)
   const cloth::Parameter& scene = cloth::parameter(cloth::ParameterId::Scene);
   options.scene = choiceKey(scene, source->GetScene());
   settleRunOptions(app, runText, options);
+  settleCheckpointOptions(options, source);
   return options;
 }
 

@@ -36,6 +36,10 @@ struct Options
   std::string helpText;
 };
 
+/// The path of a file written beside the .pvd: the output without ".pvd",
+/// then `suffix` ("-loop.csv", ".ckp").
+std::string besideOutput(const Options& options, const char* suffix);
+
 /// Reads the command line and applies it to `source`; throws UsageError.
 Options parseCommandLine(int argc, char* argv[], vtkClothSimulation* source);
 

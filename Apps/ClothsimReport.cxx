@@ -201,17 +201,6 @@ std::vector<cloth::KesLoopPoint> loopOf(vtkTable* table, bool bending)
   return loop;
 }
 
-/// <output> without its .pvd, followed by `suffix`: a file beside the series.
-std::string besideOutput(const Options& options, const char* suffix)
-{
-  std::string path = options.output;
-  if (path.size() > 4 && path.compare(path.size() - 4, 4, ".pvd") == 0)
-  {
-    path.resize(path.size() - 4);
-  }
-  return path + suffix;
-}
-
 /// Writes a KES scene's loop as <output>-loop.csv beside the .pvd; its path,
 /// or empty (with a message) when it cannot be written.
 std::string writeLoop(const Options& options, vtkTable* table, bool bending)
@@ -324,6 +313,10 @@ bool seriesFigures(const Options& options, vtkClothSimulation* source, const Ser
     figures["obstacles"] = path;
   }
   figures["output"] = options.write ? Json(options.output) : Json(nullptr);
+  const char* checkpoint = source->GetCheckpointFile();
+  figures["checkpoint"] = checkpoint && source->GetCheckpointInterval() > 0.0 ? Json(checkpoint) : Json(nullptr);
+  figures["checkpoints_written"] = static_cast<long long>(source->GetCheckpointsWritten());
+  figures["resumed_from"] = source->GetResumeFrom() ? Json(source->GetResumeFrom()) : Json(nullptr);
   return true;
 }
 

@@ -8,7 +8,8 @@
 #                                 -> Contact -> Forces
 #                                            -> Scenes
 #                                 -> Solvers
-#   Forces + Solvers + Scenes -> Integration; Integration + Materials -> Instruments
+#   Forces + Solvers + Scenes -> Integration; Integration + Materials -> Instruments;
+#   Integration -> Checkpoint
 # ClothCore is the one shared library made of all of them (README, "Architecture").
 
 # cloth_core_part(<Folder> SOURCES <files> [DEPENDS <targets>]): Core/<Folder>
@@ -27,7 +28,7 @@ function(cloth_core_part folder)
 endfunction()
 
 set(cloth_core_folders
-  Common State Parameters Materials Contact Forces Solvers Scenes Integration Instruments)
+  Common State Parameters Materials Contact Forces Solvers Scenes Integration Instruments Checkpoint)
 foreach(folder IN LISTS cloth_core_folders)
   add_subdirectory(${folder})
 endforeach()
@@ -37,7 +38,7 @@ foreach(folder IN LISTS cloth_core_folders)
   target_sources(ClothCore PRIVATE $<TARGET_OBJECTS:Cloth${folder}>)
 endforeach()
 # The whole of Core's include path, for the front ends and the tests.
-target_link_libraries(ClothCore PUBLIC ClothInstruments)
+target_link_libraries(ClothCore PUBLIC ClothInstruments ClothCheckpoint)
 set_target_properties(ClothCore PROPERTIES
   LINKER_LANGUAGE CXX
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")

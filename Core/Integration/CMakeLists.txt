@@ -11,5 +11,6 @@ cloth_core_part(Integration
     RungeKutta4.cxx
     SemiImplicitEuler.cxx
     Simulation.cxx
+    SimulationArchive.cxx
     Stepper.cxx
   DEPENDS ClothForces ClothSolvers ClothScenes)

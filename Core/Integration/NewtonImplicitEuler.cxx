@@ -313,4 +313,20 @@ StepResult NewtonStepper::advance(StepContext& c, double target)
   }
 }
 
+void NewtonStepper::save(BinaryArchive& archive) const
+{
+  ImplicitStepper::save(archive);
+  archive.put("newton.lastVelocityChange", Newton.lastVelocityChange);
+  archive.putValue("newton.lastStep", Newton.lastStep);
+  archive.put("newton.contactForce", Newton.contactForce);
+}
+
+void NewtonStepper::restore(const BinaryArchive& archive)
+{
+  ImplicitStepper::restore(archive);
+  archive.get("newton.lastVelocityChange", Newton.lastVelocityChange);
+  archive.getValue("newton.lastStep", Newton.lastStep);
+  archive.get("newton.contactForce", Newton.contactForce);
+}
+
 } // namespace cloth

@@ -79,6 +79,8 @@ class NewtonStepper final : public ImplicitStepper
 {
 public:
   StepResult advance(StepContext& c, double target) override;
+  void save(BinaryArchive& archive) const override;
+  void restore(const BinaryArchive& archive) override;
 
 private:
   NewtonWorkspace Newton;

@@ -241,4 +241,21 @@ StepResult SemiImplicitStepper::advance(StepContext& c, double target)
   }
 }
 
+void SemiImplicitStepper::save(BinaryArchive& archive) const
+{
+  ImplicitStepper::save(archive);
+  archive.put("semiImplicit.lastDv",
+    std::vector<double>(Implicit.lastDv.data(), Implicit.lastDv.data() + Implicit.lastDv.size()));
+  archive.putValue("semiImplicit.lastStep", Implicit.lastStep);
+}
+
+void SemiImplicitStepper::restore(const BinaryArchive& archive)
+{
+  ImplicitStepper::restore(archive);
+  std::vector<double> lastDv;
+  archive.get("semiImplicit.lastDv", lastDv);
+  Implicit.lastDv = Eigen::Map<const Eigen::VectorXd>(lastDv.data(), static_cast<Eigen::Index>(lastDv.size()));
+  archive.getValue("semiImplicit.lastStep", Implicit.lastStep);
+}
+
 } // namespace cloth

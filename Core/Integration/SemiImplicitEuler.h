@@ -50,6 +50,8 @@ class SemiImplicitStepper final : public ImplicitStepper
 {
 public:
   StepResult advance(StepContext& c, double target) override;
+  void save(BinaryArchive& archive) const override;
+  void restore(const BinaryArchive& archive) override;
 
 private:
   SemiImplicitWorkspace Implicit;

@@ -13,6 +13,28 @@
 namespace cloth
 {
 
+namespace
+{
+/// Gravity alone moves a free particle g h^2 / 2 within a step h. When that is
+/// farther than the grid spacing even at MinTimeStep, no step the run may take
+/// resolves the motion (Gravity 1e30 m/s^2 moves the cloth 1e14 m in 1e-8 s):
+/// refused at once, instead of after the step has been halved down to the
+/// bound or a diverged strain.
+void requireResolvableGravity(const ModelParameters& model, const StepControl& control, double spacing)
+{
+  const double g = norm(model.gravity);
+  const double move = 0.5 * g * control.minStep * control.minStep;
+  if (move > spacing)
+  {
+    std::ostringstream msg;
+    msg << "Gravity of " << g << " m/s^2 moves the cloth " << move << " m within MinTimeStep (" << control.minStep
+        << " s), farther than its Spacing (" << spacing
+        << " m): no time step can resolve the motion. Lower Gravity (9.81 m/s^2 on Earth) or MinTimeStep";
+    throw std::invalid_argument(msg.str());
+  }
+}
+} // namespace
+
 Simulation::Simulation(
   const SceneParameters& scene, const ModelParameters& model, const StepControl& control)
   : Simulation(makeScene(scene, model), model, control)
@@ -38,6 +60,7 @@ Simulation::Simulation(ClothState initial, const ModelParameters& model, const S
   validate(model);
   validate(control);
   validateGrid(State.grid);
+  requireResolvableGravity(model, control, State.grid.spacing);
   const std::size_t n = State.grid.size();
   if (State.x.size() != n || State.y.size() != n || State.z.size() != n || State.vx.size() != n ||
     State.vy.size() != n || State.vz.size() != n || State.mass.size() != n || State.pinned.size() != n ||

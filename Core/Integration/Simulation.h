@@ -78,6 +78,17 @@ public:
   const ModelParameters& model() const { return Model; }
   const StepControl& stepControl() const { return Control; }
 
+  /// Everything the run carries from one step to the next (the state with
+  /// its hysteresis branches, time, step count and last step; the forces and
+  /// the workspaces the next step reads; the contacts; the solver counters;
+  /// the integrator's proposal and warm start) into `archive`, and back:
+  /// after restore, advanceTo continues bit for bit as the saved run would
+  /// have (SimulationArchive.cxx). restore needs a simulation built from the
+  /// same parameters; ArchiveError when the archive is of another grid or
+  /// integrator or holds a non-finite state, and then nothing changes.
+  void save(BinaryArchive& archive) const;
+  void restore(const BinaryArchive& archive);
+
   /// Strain above which a run is declared diverged: a yarn segment twice its rest
   /// length is no longer cloth.
   static constexpr double DivergedStrain = 1.0;

@@ -8,6 +8,7 @@
 // (SimulationParameters.h) and one case in makeStepper (Stepper.cxx).
 #pragma once
 
+#include "BinaryArchive.h"
 #include "ClothState.h"
 #include "ForceAssembly.h"
 #include "LinearSolve.h"
@@ -84,12 +85,22 @@ public:
 
   /// After the forces at the step's end are evaluated (leapfrog's second kick).
   virtual void afterForces(StepContext&, double /*h*/) {}
+
+  /// What the method carries from one step to the next (its next step's
+  /// proposal, its warm start), into a checkpoint, and back from one: a
+  /// resumed run then takes the same steps as one that never stopped.
+  virtual void save(BinaryArchive&) const {}
+  virtual void restore(const BinaryArchive&) {}
 };
 
 /// The step control shared by the implicit methods: the step they will try
 /// next, kept from one step to the next.
 class ImplicitStepper : public Stepper
 {
+public:
+  void save(BinaryArchive& archive) const override { archive.putValue("stepper.proposedStep", ProposedStep); }
+  void restore(const BinaryArchive& archive) override { archive.getValue("stepper.proposedStep", ProposedStep); }
+
 protected:
   /// The first step to try: the last proposal, capped at MaxTimeStep.
   double firstTry(const StepControl& control) const

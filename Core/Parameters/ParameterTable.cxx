@@ -185,6 +185,15 @@ const Parameter Table[] = {
   // are written for; every front end starts from this table.
   valid({ "MaxTimeStep", "MaxTimeStep", "--max-dt", "S", T::Real, 1, { 0.04 }, 1e-8, 0.1, "s", "Time",
     "StepControl::maxStep", "longest time step" }, V::Positive),
+  { "CheckpointFile", "CheckpointFile", "--checkpoint", "FILE", T::File, 1, { 0 }, -Unbounded, Unbounded, "",
+    "Checkpoint", "writeCheckpoint (Checkpoint.h)",
+    "where the run's whole state is written every CheckpointInterval (replaced atomically)" },
+  valid({ "CheckpointInterval", "CheckpointInterval", "--checkpoint-interval", "S", T::Real, 1, { 0 }, 0, 1000, "s",
+    "Checkpoint", "vtkClothSimulation (the output times it checkpoints at)",
+    "simulated time between checkpoints, at the first output time past each (0: none)" }, V::NonNegative),
+  { "ResumeFrom", "ResumeFrom", "--resume", "FILE", T::File, 1, { 0 }, -Unbounded, Unbounded, "", "Checkpoint",
+    "resumeFromCheckpoint (Checkpoint.h)",
+    "a checkpoint of this same configuration to continue from, bit for bit, instead of t = 0" },
 };
 static_assert(sizeof(Table) / sizeof(Table[0]) == ParameterCount, "one entry per ParameterId");
 } // namespace

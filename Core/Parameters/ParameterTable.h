@@ -122,6 +122,9 @@ enum class ParameterId
   CFL,
   MinTimeStep,
   MaxTimeStep,
+  CheckpointFile,
+  CheckpointInterval,
+  ResumeFrom,
   Count
 };
 

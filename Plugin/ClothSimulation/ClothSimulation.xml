@@ -602,6 +602,45 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <StringVectorProperty name="CheckpointFile" label="Checkpoint File" command="SetCheckpointFile"
+        number_of_elements="1" default_values="">
+        <FileListDomain name="files" />
+        <Hints>
+          <FileChooser extensions="ckp" file_description="Cloth checkpoints" />
+          <AcceptAnyFile />
+        </Hints>
+        <Documentation>
+          Where the run's whole state (positions, velocities, hysteresis branches, time, step
+          size, the solver's warm start) is written every Checkpoint Interval, replacing the
+          previous checkpoint atomically (a run killed while writing leaves the previous one
+          whole). About 0.8 kB per particle.
+        </Documentation>
+      </StringVectorProperty>
+
+      <DoubleVectorProperty name="CheckpointInterval" label="Checkpoint Interval" command="SetCheckpointInterval"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1000" />
+        <Documentation>
+          Simulated time between two checkpoints, in s (0: none). Each is written at the first
+          output time at or past its due time, so that a resumed run takes the same steps.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <StringVectorProperty name="ResumeFrom" label="Resume From" command="SetResumeFrom"
+        number_of_elements="1" default_values="">
+        <FileListDomain name="files" />
+        <Hints>
+          <FileChooser extensions="ckp" file_description="Cloth checkpoints" />
+        </Hints>
+        <Documentation>
+          Optional. A checkpoint written by a run configured as this one (every property but
+          Duration, Output Interval and the checkpoint properties): the simulation starts from it
+          instead of t = 0 and continues bit for bit as the run that wrote it would have. The time
+          steps offered start at the checkpoint's time. A checkpoint of another configuration,
+          version or a damaged one is refused with what differs.
+        </Documentation>
+      </StringVectorProperty>
+
       <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
         <TimeStepsInformationHelper />
         <Documentation>Output times advertised to the animation, s.</Documentation>
@@ -676,6 +715,11 @@
         <Property name="CFL" />
         <Property name="MinTimeStep" />
         <Property name="MaxTimeStep" />
+      </PropertyGroup>
+      <PropertyGroup label="Checkpoint">
+        <Property name="CheckpointFile" />
+        <Property name="CheckpointInterval" />
+        <Property name="ResumeFrom" />
       </PropertyGroup>
     </SourceProxy>
   </ProxyGroup>

@@ -4,6 +4,7 @@
 #include "vtkClothSimulation.h"
 
 #include <cstring>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -90,9 +91,42 @@ const Accessor Accessors[] = {
   CLOTH_SCALAR(CFL, double),
   CLOTH_SCALAR(MinTimeStep, double),
   CLOTH_SCALAR(MaxTimeStep, double),
+  CLOTH_SCALAR(CheckpointInterval, double),
 };
 #undef CLOTH_SCALAR
 #undef CLOTH_VECTOR
+
+// vtkSet/GetStringMacro pairs, for the File properties.
+struct FileAccessor
+{
+  const char* name; // Parameter::accessor
+  void (*set)(vtkClothSimulation*, const char*);
+  const char* (*get)(vtkClothSimulation*);
+};
+#define CLOTH_FILE(Name)                                                                                        \
+  FileAccessor                                                                                                  \
+  {                                                                                                             \
+    #Name, [](vtkClothSimulation* s, const char* v) { s->Set##Name(v); },                                       \
+      [](vtkClothSimulation* s) -> const char* { return s->Get##Name(); }                                       \
+  }
+const FileAccessor FileAccessors[] = {
+  CLOTH_FILE(MaterialFile),
+  CLOTH_FILE(CheckpointFile),
+  CLOTH_FILE(ResumeFrom),
+};
+#undef CLOTH_FILE
+
+const FileAccessor& fileAccessorOf(const Parameter& p)
+{
+  for (const FileAccessor& a : FileAccessors)
+  {
+    if (std::strcmp(a.name, p.accessor) == 0)
+    {
+      return a;
+    }
+  }
+  throw std::logic_error(std::string("vtkClothSimulation has no file accessor for the property ") + p.name);
+}
 
 const Accessor& accessorOf(const Parameter& p)
 {
@@ -123,6 +157,47 @@ void setPropertyValues(vtkClothSimulation* source, const Parameter& p, const std
   accessorOf(p).set(source, values.data());
 }
 
+std::string propertyText(vtkClothSimulation* source, const Parameter& p)
+{
+  const char* text = fileAccessorOf(p).get(source);
+  return text ? text : "";
+}
+
+void setPropertyText(vtkClothSimulation* source, const Parameter& p, const std::string& text)
+{
+  fileAccessorOf(p).set(source, text.empty() ? nullptr : text.c_str());
+}
+
+std::vector<std::pair<std::string, std::string>> checkpointConfiguration(vtkClothSimulation* source)
+{
+  std::vector<std::pair<std::string, std::string>> configuration;
+  for (std::size_t k = 0; k < ParameterCount; ++k)
+  {
+    const ParameterId id = static_cast<ParameterId>(k);
+    const Parameter& p = parameterTable()[k];
+    if (id == ParameterId::Duration || id == ParameterId::OutputInterval || std::strcmp(p.group, "Checkpoint") == 0)
+    {
+      continue;
+    }
+    std::ostringstream text;
+    text.precision(17);
+    if (p.type == ParameterType::File)
+    {
+      text << propertyText(source, p);
+    }
+    else
+    {
+      const std::vector<double> values = propertyValues(source, p);
+      for (std::size_t c = 0; c < values.size(); ++c)
+      {
+        text << (c ? " " : "") << values[c];
+      }
+    }
+    configuration.emplace_back(p.name, text.str());
+  }
+  return configuration;
+}
+
 void setDefaultProperties(vtkClothSimulation* source)
 {
   for (std::size_t k = 0; k < ParameterCount; ++k)
@@ -130,7 +205,7 @@ void setDefaultProperties(vtkClothSimulation* source)
     const Parameter& p = parameterTable()[k];
     if (p.type == ParameterType::File)
     {
-      source->SetMaterialFile(nullptr);
+      setPropertyText(source, p, "");
       continue;
     }
     setPropertyValues(source, p, std::vector<double>(p.defaults, p.defaults + p.components));
@@ -145,7 +220,8 @@ void printProperties(vtkClothSimulation* source, std::ostream& os, vtkIndent ind
     os << indent << p.name << ":";
     if (p.type == ParameterType::File)
     {
-      os << " " << (source->GetMaterialFile() ? source->GetMaterialFile() : "(none)");
+      const std::string path = propertyText(source, p);
+      os << " " << (path.empty() ? "(none)" : path);
     }
     else
     {

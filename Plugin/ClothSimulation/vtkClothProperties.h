@@ -12,6 +12,8 @@
 #include "vtkIndent.h"
 
 #include <ostream>
+#include <string>
+#include <utility>
 #include <vector>
 
 class vtkClothSimulation;
@@ -28,6 +30,17 @@ VTKCLOTHSIMULATION_EXPORT std::vector<double> propertyValues(vtkClothSimulation*
 /// ParameterType::File.
 VTKCLOTHSIMULATION_EXPORT void setPropertyValues(
   vtkClothSimulation* source, const Parameter& p, const std::vector<double>& values);
+
+/// A ParameterType::File property's path ("" for none), and setting it
+/// (empty: none).
+VTKCLOTHSIMULATION_EXPORT std::string propertyText(vtkClothSimulation* source, const Parameter& p);
+VTKCLOTHSIMULATION_EXPORT void setPropertyText(vtkClothSimulation* source, const Parameter& p, const std::string& text);
+
+/// Every property that shapes the run, "Name" = "values" (full precision), for
+/// a checkpoint to be resumed only into the same configuration: all but
+/// Duration, OutputInterval and the checkpoint properties themselves.
+VTKCLOTHSIMULATION_EXPORT std::vector<std::pair<std::string, std::string>> checkpointConfiguration(
+  vtkClothSimulation* source);
 
 /// Every property at the table's default (MaterialFile: none). Throws
 /// std::logic_error when a table entry has no accessor here.

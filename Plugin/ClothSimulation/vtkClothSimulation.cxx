@@ -5,6 +5,7 @@
 // input in time (vtkClothObstacleTracker).
 #include "vtkClothSimulation.h"
 
+#include "Checkpoint.h"
 #include "KesInstrument.h"
 #include "KesLoopFit.h"
 #include "OutputTimes.h"
@@ -44,6 +45,8 @@ struct vtkClothSimulation::vtkInternals
   vtkClothObstacleTracker Obstacles;
   vtkNew<vtkPolyData> SceneObstacleSurfaces; // port 2, as last drawn
   vtkTimeStamp SurfacesDrawn;
+  double StartTime = 0.0;      // s: 0, or the time of the ResumeFrom checkpoint
+  double LastCheckpoint = 0.0; // s: when the last checkpoint was written (or the start)
 
   /// Port 2: the scene's obstacles, drawn again only after a rebuild or while
   /// one of them moves (drawing the trays costs about 0.14 s, far more than a
@@ -108,6 +111,8 @@ int vtkClothSimulation::FillOutputPortInformation(int port, vtkInformation* info
 vtkClothSimulation::~vtkClothSimulation()
 {
   this->SetMaterialFile(nullptr);
+  this->SetCheckpointFile(nullptr);
+  this->SetResumeFrom(nullptr);
   delete this->Internals;
 }
 
@@ -142,9 +147,20 @@ int vtkClothSimulation::RequestInformation(
   {
     return 0;
   }
-  const std::vector<double> times = cloth::outputTimes(this->Duration, this->OutputInterval);
+  if (!this->ReadStartTime())
+  {
+    return 0;
+  }
+  const double start = this->Internals->StartTime;
+  std::vector<double> times = cloth::outputTimes(this->Duration, this->OutputInterval);
+  // A resumed run offers its checkpoint's time and the output times after it.
+  times.erase(times.begin(), std::lower_bound(times.begin(), times.end(), start * (1.0 + 1e-12)));
+  if (start > 0.0)
+  {
+    times.insert(times.begin(), start);
+  }
   // TIME_RANGE must accompany TIME_STEPS or the pipeline never re-executes.
-  const double range[2] = { 0.0, this->Duration };
+  const double range[2] = { start, this->Duration };
   for (int port = 0; port < this->GetNumberOfOutputPorts(); ++port)
   {
     vtkInformation* outInfo = outputVector->GetInformationObject(port);
@@ -155,6 +171,37 @@ int vtkClothSimulation::RequestInformation(
   // time): an edited obstacle restarts the simulation like a property does.
   this->Internals->InputsChanged.Modified();
   return 1;
+}
+
+bool vtkClothSimulation::ReadStartTime()
+{
+  this->Internals->StartTime = 0.0;
+  if (!this->ResumeFrom || !*this->ResumeFrom || this->IsKesScene())
+  {
+    return true;
+  }
+  try
+  {
+    const cloth::CheckpointHeader header = cloth::readCheckpointHeader(this->ResumeFrom);
+    if (header.time > this->Duration)
+    {
+      vtkErrorMacro(<< "ResumeFrom: the checkpoint " << this->ResumeFrom << " is at t = " << header.time
+                    << " s, beyond Duration (" << this->Duration << " s): raise Duration to go on from it");
+      return false;
+    }
+    this->Internals->StartTime = header.time;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< "ResumeFrom: " << e.what());
+    return false;
+  }
+  return true;
+}
+
+bool vtkClothSimulation::IsKesScene() const
+{
+  return this->Scene >= SCENE_KES_BENDING_WEFT && this->Scene <= SCENE_KES_SHEAR;
 }
 
 namespace
@@ -193,11 +240,11 @@ int vtkClothSimulation::RequestUpdateExtent(
   {
     return 1;
   }
-  time = std::max(0.0, std::min(time, this->Duration));
+  time = std::max(this->Internals->StartTime, std::min(time, this->Duration));
   double fetch = time;
   if (this->NeedsRebuild(time))
   {
-    fetch = 0.0;
+    fetch = this->Internals->StartTime;
   }
   else
   {
@@ -239,8 +286,8 @@ int vtkClothSimulation::RequestData(
     vtkErrorMacro(<< "requested time is not a finite number");
     return 0;
   }
-  time = std::max(0.0, std::min(time, this->Duration));
-  if (this->Scene >= SCENE_KES_BENDING_WEFT && this->Scene <= SCENE_KES_SHEAR)
+  time = std::max(this->Internals->StartTime, std::min(time, this->Duration));
+  if (this->IsKesScene())
   {
     return this->RunKesTest(time, output, loop, obstacles) ? 1 : 0;
   }
@@ -251,7 +298,7 @@ int vtkClothSimulation::RequestData(
   const bool withObstacles = obstacleInputs->GetNumberOfInformationObjects() > 0;
   const double target = withObstacles ? std::min(time, this->Internals->Obstacles.GetFetchTime()) : time;
   if (!this->PrepareSimulation(target, withObstacles ? obstacleInputs : nullptr) ||
-    !this->AdvanceSimulation(target))
+    !this->AdvanceWithCheckpoints(target))
   {
     return 0;
   }
@@ -284,10 +331,15 @@ bool vtkClothSimulation::PrepareSimulation(double target, vtkInformationVector* 
     const cloth::ModelParameters model = cloth::modelParameters(this, &fit);
     const cloth::StepControl control = cloth::stepControl(this);
     auto rebuilt = std::make_unique<cloth::Simulation>(scene, model, control);
+    if (this->ResumeFrom && *this->ResumeFrom)
+    {
+      cloth::resumeFromCheckpoint(this->ResumeFrom, *rebuilt, cloth::checkpointConfiguration(this));
+    }
     if (obstacleInputs && !this->UpdateObstacles(*rebuilt, obstacleInputs, true, target))
     {
       return false;
     }
+    internals.LastCheckpoint = rebuilt->state().time;
     internals.Simulation = std::move(rebuilt);
     internals.KesTest.reset();
     internals.Rebuilt(fit);
@@ -319,6 +371,47 @@ bool vtkClothSimulation::AdvanceSimulation(double target)
   }
   this->StepsComputed += sim.state().stepCount - stepsBefore;
   return true;
+}
+
+bool vtkClothSimulation::AdvanceWithCheckpoints(double target)
+{
+  vtkInternals& internals = *this->Internals;
+  if (!(this->CheckpointInterval > 0.0) || !this->CheckpointFile || !*this->CheckpointFile)
+  {
+    return this->AdvanceSimulation(target);
+  }
+  // Checkpoints fall on output times, which every run lands on: a run resumed
+  // from one takes the same steps as the run that wrote it. Stopping at them
+  // on the way to a later time keeps the schedule when the animation jumps.
+  for (double t : cloth::outputTimes(this->Duration, this->OutputInterval))
+  {
+    const double now = internals.Simulation->state().time;
+    const double slack = cloth::Simulation::TimeRoundOff * std::max(1.0, t);
+    if (t > target + slack)
+    {
+      break;
+    }
+    if (t <= now + slack || t < internals.LastCheckpoint + this->CheckpointInterval - slack)
+    {
+      continue;
+    }
+    if (!this->AdvanceSimulation(std::min(t, target)))
+    {
+      return false;
+    }
+    try
+    {
+      cloth::writeCheckpoint(this->CheckpointFile, *internals.Simulation, cloth::checkpointConfiguration(this));
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro(<< "CheckpointFile: " << e.what());
+      return false;
+    }
+    internals.LastCheckpoint = internals.Simulation->state().time;
+    ++this->CheckpointsWritten;
+  }
+  return this->AdvanceSimulation(target);
 }
 
 void vtkClothSimulation::FinishOutputs(double time, vtkPolyData* output, vtkTable* loop, vtkPolyData* obstacles)

@@ -371,6 +371,25 @@ public:
   vtkGetMacro(MaxTimeStep, double);
   ///@}
 
+  ///@{
+  /// Checkpoints (Checkpoint.h): every CheckpointInterval of simulated time
+  /// (s, >= 0; 0: none), at the first output time past it, the run's whole
+  /// state is written to CheckpointFile, replacing the previous one
+  /// atomically. ResumeFrom, when set, is a checkpoint of a run configured as
+  /// this one (every property but Duration, OutputInterval and these three):
+  /// the simulation starts from it instead of t = 0 and continues bit for bit
+  /// as the run that wrote it; the time steps offered start at its time.
+  vtkSetStringMacro(CheckpointFile);
+  vtkGetStringMacro(CheckpointFile);
+  vtkSetMacro(CheckpointInterval, double);
+  vtkGetMacro(CheckpointInterval, double);
+  vtkSetStringMacro(ResumeFrom);
+  vtkGetStringMacro(ResumeFrom);
+  ///@}
+
+  /// Checkpoints written since this object was created (information only).
+  vtkGetMacro(CheckpointsWritten, vtkIdType);
+
   /// Steps computed since this object was created, re-simulations included: the
   /// evidence that forward requests are incremental (information only).
   vtkGetMacro(StepsComputed, vtkIdType);
@@ -430,7 +449,11 @@ protected:
   double CFL{};
   double MinTimeStep{};
   double MaxTimeStep{};
+  char* CheckpointFile = nullptr;
+  double CheckpointInterval{};
+  char* ResumeFrom = nullptr;
   vtkIdType StepsComputed;
+  vtkIdType CheckpointsWritten = 0;
 
 private:
   vtkClothSimulation(const vtkClothSimulation&) = delete;
@@ -452,6 +475,13 @@ private:
   /// Advances the simulation to `target`, s, counting the steps in
   /// StepsComputed; false after an error.
   bool AdvanceSimulation(double target);
+  /// The same, stopping at each output time on the way where a checkpoint
+  /// falls due (CheckpointInterval) to write it; false after an error.
+  bool AdvanceWithCheckpoints(double target);
+  /// The time the run starts at (0, or the ResumeFrom checkpoint's) into the
+  /// internals; false, with an error, when the checkpoint cannot be read.
+  bool ReadStartTime();
+  bool IsKesScene() const;
   /// Builds (when stale or asked for an earlier time) and advances the KES
   /// test of a KES scene; false after an error.
   bool RunKesTest(double time, vtkPolyData* output, vtkTable* loop, vtkPolyData* obstacles);

@@ -7,6 +7,7 @@ add_executable(ClothCoreTests
   TestBendingForce.cxx
   TestBendingHysteresis.cxx
   TestCantilever.cxx
+  TestCheckpoint.cxx
   TestClothGrid.cxx
   TestDrape.cxx
   TestFabricTable.cxx

@@ -2,7 +2,7 @@
 # (the play test renders).
 find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
 foreach (test IN ITEMS TestClothPlay TestClothBadInput TestClothKesLoop TestClothIntegrators TestClothObstacles
-    TestClothDefaultScene)
+    TestClothDefaultScene TestClothCheckpoint)
   add_test(NAME Python.${test}
     COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py" "${CLOTH_PLUGIN_LIBRARY}")
@@ -37,7 +37,7 @@ add_test(NAME Apps.ClothsimJsonEscapes
   COMMAND clothsim --resolution 5 5 --duration 0.04 --threads 1 --quiet
     --output "${CMAKE_BINARY_DIR}/Testing/Temporary/clothsim-escape/tab\there \"quoted\".pvd")
 set_tests_properties(Apps.ClothsimJsonEscapes PROPERTIES PASS_REGULAR_EXPRESSION
-  "\"output\": \"[^\"\t]*tab\\\\there \\\\\"quoted\\\\\"\\.pvd\"}")
+  "\"output\": \"[^\"\t]*tab\\\\there \\\\\"quoted\\\\\"\\.pvd\", ")
 add_test(NAME Apps.ClothsimRejectsBadOption COMMAND clothsim --resolution 65 x)
 set_tests_properties(Apps.ClothsimRejectsBadOption PROPERTIES PASS_REGULAR_EXPRESSION
   "--resolution expects an integer, got 'x'")
@@ -164,6 +164,11 @@ add_test(NAME Apps.ClothsimValidate
 # Runs that cannot go on end at once with one clear message (issue 16).
 add_test(NAME Apps.ClothsimBadRunsFailFast
   COMMAND "${SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestClothsimBadRuns.py" $<TARGET_FILE:clothsim>)
+
+# clothsim's checkpoints: resumed runs are bit-identical, kills leave a whole one.
+add_test(NAME Apps.ClothsimCheckpoint
+  COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestClothsimCheckpoint.py"
+    $<TARGET_FILE:clothsim>)
 
 # The pvpython drape validation example reads what clothsim --validate reads.
 add_test(NAME Python.ExampleDrapeValidation

@@ -53,15 +53,36 @@ run("--resolution 3000 3000 under a 4 GB address space",
     ["--no-output", "--resolution", "3000", "3000"], "Resolution 3000 x 3000 (9000000 particles) needs about 73.7 GB",
     limit=address_space_limit(4 * 1024 ** 3))
 run("--gravity 0 0 1e30 --no-output", ["--no-output", "--gravity", "0", "0", "1e30", "--threads", "1"],
-    "the implicit Euler (Newton) step fell below MinTimeStep")
+    "no time step can resolve the motion")
 with tempfile.TemporaryDirectory() as folder:
     pvd = os.path.join(folder, "x.pvd")
     run("--gravity 0 0 1e30 --output", ["--output", pvd, "--gravity", "0", "0", "1e30", "--threads", "1"],
-        "the implicit Euler (Newton) step fell below MinTimeStep")
-    # The t = 0 frame was written before the failure; the collection lists it alone.
-    entries = ElementTree.parse(pvd).getroot().findall("./Collection/DataSet") if os.path.exists(pvd) else []
-    if [e.get("timestep") for e in entries] != ["0"] or not os.path.exists(os.path.join(folder, "x", "x_0_0.vtp")):
-        failures.append("the failed series' .pvd lists %r, not the t = 0 frame alone" % [e.attrib for e in entries])
+        "no time step can resolve the motion")
+    if os.path.exists(pvd):
+        failures.append("a run refused at the start wrote %s" % pvd)
+
+
+def frames_listed(pvd):
+    return [e.get("timestep") for e in ElementTree.parse(pvd).getroot().findall("./Collection/DataSet")]
+
+
+# A series that fails mid-way (the strain diverges within 0.01 s) keeps the
+# frames before the failure, listed in its .pvd and readable.
+with tempfile.TemporaryDirectory() as folder:
+    pvd = os.path.join(folder, "x.pvd")
+    done = subprocess.run([clothsim] + COMMON + ["--output-interval", "0.005", "--gravity", "0", "0", "1e10",
+                                                 "--output", pvd, "--threads", "1", "--quiet"],
+                          capture_output=True, text=True, timeout=60)
+    listed = frames_listed(pvd) if os.path.exists(pvd) else []
+    print("mid-series failure: exit %d, frames listed %r" % (done.returncode, listed))
+    if done.returncode != 1 or "diverged" not in done.stderr:
+        failures.append("the diverging series: exit %d:\n%s" % (done.returncode, done.stderr))
+    if not listed or "0.01" in listed:
+        failures.append("the diverging series lists %r: the frames before the failure, not the failed one" % listed)
+    for k in range(len(listed)):
+        frame = os.path.join(folder, "x", "x_0_%d.vtp" % k)
+        if not os.path.exists(frame) or os.path.getsize(frame) < 1000:
+            failures.append("frame %s is missing or empty" % frame)
 
 if failures:
     sys.exit("\n".join(failures))
