@@ -23,6 +23,7 @@ add_executable(ClothCoreTests
   TestParameters.cxx
   TestSelfCollision.cxx
   TestShearForce.cxx
+  TestSoak.cxx
   TestShearHysteresis.cxx
   TestStretchForce.cxx
   TestTwistForce.cxx
