@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -21,20 +22,120 @@ constexpr char Magic[8] = { 'C', 'L', 'O', 'T', 'H', 'C', 'K', 'P' };
 constexpr std::uint32_t ByteOrderMark = 0x01020304;
 constexpr std::uint64_t MaxHeaderBytes = 1 << 20;
 
-std::uint64_t fnv1a(const std::string& bytes, std::uint64_t hash = 14695981039346656037ULL)
+constexpr std::uint64_t FnvOffset = 14695981039346656037ULL;
+
+std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t hash)
 {
-  for (const unsigned char c : bytes)
+  const unsigned char* bytes = static_cast<const unsigned char*>(data);
+  for (std::size_t k = 0; k < size; ++k)
   {
-    hash = (hash ^ c) * 1099511628211ULL;
+    hash = (hash ^ bytes[k]) * 1099511628211ULL;
   }
   return hash;
 }
 
-template <class T>
-void appendPlain(std::string& out, const T& value)
+std::uint64_t fnv1a(const std::string& bytes, std::uint64_t hash = FnvOffset)
 {
-  out.append(reinterpret_cast<const char*>(&value), sizeof(T));
+  return fnv1a(bytes.data(), bytes.size(), hash);
 }
+
+/// The checkpoint's bytes into a new file: small pieces gathered, large
+/// arrays written from where they are, the checksum kept as they pass.
+class CheckpointSink
+{
+public:
+  explicit CheckpointSink(const std::string& path)
+    : Path(path)
+    , File(::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644))
+  {
+    if (File < 0)
+    {
+      throw ArchiveError("cannot write the checkpoint " + path + ": " + std::strerror(errno));
+    }
+  }
+  ~CheckpointSink()
+  {
+    if (File >= 0)
+    {
+      ::close(File);
+      std::remove(Path.c_str());
+    }
+  }
+
+  /// Bytes that count towards the checksum.
+  void hashed(const void* data, std::size_t size)
+  {
+    Hash = fnv1a(data, size, Hash);
+    raw(data, size);
+  }
+  /// Bytes outside it (the leading magic and sizes, the checksum itself).
+  void raw(const void* data, std::size_t size)
+  {
+    const char* bytes = static_cast<const char*>(data);
+    if (size < 65536)
+    {
+      Buffer.append(bytes, size);
+      if (Buffer.size() >= 65536)
+      {
+        flushBuffer();
+      }
+      return;
+    }
+    flushBuffer();
+    writeOut(bytes, size);
+  }
+  template <class T>
+  void plain(const T& value)
+  {
+    raw(&value, sizeof(T));
+  }
+  std::uint64_t hash() const { return Hash; }
+
+  /// Everything on disk (fsync) and the file closed: a crash right after the
+  /// rename must not leave an empty file under the checkpoint's name.
+  void finish()
+  {
+    flushBuffer();
+    const bool synced = ::fsync(File) == 0;
+    const std::string reason = std::strerror(errno);
+    const bool closed = ::close(File) == 0;
+    File = -1;
+    if (!synced || !closed)
+    {
+      std::remove(Path.c_str());
+      throw ArchiveError("cannot write the checkpoint " + Path + ": " + reason);
+    }
+  }
+
+private:
+  void flushBuffer()
+  {
+    writeOut(Buffer.data(), Buffer.size());
+    Buffer.clear();
+  }
+  void writeOut(const char* bytes, std::size_t size)
+  {
+    while (size > 0)
+    {
+      const ssize_t wrote = ::write(File, bytes, size);
+      if (wrote < 0 && errno == EINTR)
+      {
+        continue;
+      }
+      if (wrote <= 0)
+      {
+        throw ArchiveError("cannot write the checkpoint " + Path + ": " + std::strerror(errno));
+      }
+      bytes += wrote;
+      size -= static_cast<std::size_t>(wrote);
+    }
+  }
+
+  std::string Path;
+  int File = -1;
+  std::string Buffer;
+  std::uint64_t Hash = FnvOffset;
+};
 
 std::string headerText(const Simulation& simulation, const CheckpointConfiguration& configuration)
 {
@@ -53,41 +154,6 @@ std::string headerText(const Simulation& simulation, const CheckpointConfigurati
     text << key << " = " << line << "\n";
   }
   return text.str();
-}
-
-void writeAll(const std::string& path, const std::string& bytes)
-{
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0)
-  {
-    throw ArchiveError("cannot write the checkpoint " + path + ": " + std::strerror(errno));
-  }
-  std::size_t done = 0;
-  while (done < bytes.size())
-  {
-    const ssize_t wrote = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (wrote < 0 && errno == EINTR)
-    {
-      continue;
-    }
-    if (wrote <= 0)
-    {
-      const std::string reason = std::strerror(errno);
-      ::close(fd);
-      std::remove(path.c_str());
-      throw ArchiveError("cannot write the checkpoint " + path + ": " + reason);
-    }
-    done += static_cast<std::size_t>(wrote);
-  }
-  // On disk before the rename: a crash right after it must not leave an
-  // empty file under the checkpoint's name.
-  const bool synced = ::fsync(fd) == 0;
-  ::close(fd);
-  if (!synced)
-  {
-    std::remove(path.c_str());
-    throw ArchiveError("cannot write the checkpoint " + path + ": " + std::strerror(errno));
-  }
 }
 
 /// The file's bytes after the magic, version and byte order, checked.
@@ -225,21 +291,20 @@ void writeCheckpoint(const std::string& path, const Simulation& simulation, cons
 {
   BinaryArchive archive;
   simulation.save(archive);
-  std::ostringstream archiveBytes;
-  archive.write(archiveBytes);
   const std::string header = headerText(simulation, configuration);
-  const std::string state = archiveBytes.str();
-  std::string file(Magic, sizeof(Magic));
-  appendPlain(file, CheckpointFormatVersion);
-  appendPlain(file, ByteOrderMark);
-  appendPlain<std::uint64_t>(file, header.size());
-  file += header;
-  appendPlain<std::uint64_t>(file, state.size());
-  file += state;
-  appendPlain(file, fnv1a(state, fnv1a(header)));
-
   const std::string temporary = path + ".partial";
-  writeAll(temporary, file);
+  {
+    CheckpointSink file(temporary);
+    file.raw(Magic, sizeof(Magic));
+    file.plain(CheckpointFormatVersion);
+    file.plain(ByteOrderMark);
+    file.plain<std::uint64_t>(header.size());
+    file.hashed(header.data(), header.size());
+    file.plain<std::uint64_t>(archive.byteSize());
+    archive.write([&](const void* data, std::size_t size) { file.hashed(data, size); });
+    file.plain(file.hash());
+    file.finish();
+  }
   if (std::rename(temporary.c_str(), path.c_str()) != 0)
   {
     const std::string reason = std::strerror(errno);

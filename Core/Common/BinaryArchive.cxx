@@ -7,9 +7,9 @@ namespace cloth
 namespace
 {
 template <class T>
-void writePlain(std::ostream& out, const T& value)
+void writePlain(const std::function<void(const void*, std::size_t)>& sink, const T& value)
 {
-  out.write(reinterpret_cast<const char*>(&value), sizeof(T));
+  sink(&value, sizeof(T));
 }
 } // namespace
 
@@ -37,17 +37,27 @@ const BinaryArchive::Record& BinaryArchive::record(const std::string& name, std:
   return found->second;
 }
 
-void BinaryArchive::write(std::ostream& out) const
+void BinaryArchive::write(const std::function<void(const void*, std::size_t)>& sink) const
 {
-  writePlain<std::uint64_t>(out, Records.size());
+  writePlain<std::uint64_t>(sink, Records.size());
   for (const auto& [name, r] : Records)
   {
-    writePlain<std::uint32_t>(out, static_cast<std::uint32_t>(name.size()));
-    out.write(name.data(), static_cast<std::streamsize>(name.size()));
-    writePlain<std::uint32_t>(out, r.elementSize);
-    writePlain<std::uint64_t>(out, r.count);
-    out.write(r.bytes.data(), static_cast<std::streamsize>(r.bytes.size()));
+    writePlain<std::uint32_t>(sink, static_cast<std::uint32_t>(name.size()));
+    sink(name.data(), name.size());
+    writePlain<std::uint32_t>(sink, r.elementSize);
+    writePlain<std::uint64_t>(sink, r.count);
+    sink(r.bytes.data(), r.bytes.size());
   }
+}
+
+std::uint64_t BinaryArchive::byteSize() const
+{
+  std::uint64_t size = sizeof(std::uint64_t);
+  for (const auto& [name, r] : Records)
+  {
+    size += 2 * sizeof(std::uint32_t) + sizeof(std::uint64_t) + name.size() + r.bytes.size();
+  }
+  return size;
 }
 
 BinaryArchive BinaryArchive::read(std::istream& in, const std::string& origin, std::uint64_t maxBytes)

@@ -13,9 +13,9 @@
 
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <istream>
 #include <map>
-#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -91,7 +91,11 @@ public:
 
   bool has(const std::string& name) const { return Records.count(name) > 0; }
 
-  void write(std::ostream& out) const;
+  /// Hands the layout above to `sink(bytes, size)` piece by piece, the
+  /// arrays straight from where they are held (no copy of the whole).
+  void write(const std::function<void(const void*, std::size_t)>& sink) const;
+  /// The number of bytes write() hands over.
+  std::uint64_t byteSize() const;
   /// Reads what write() wrote; ArchiveError naming `origin` when it is cut
   /// short or malformed. Entries are bounded by `maxBytes` in all, so a corrupt
   /// count cannot ask for more memory than the file could hold.

@@ -89,13 +89,13 @@ def refusals(folder, ckp, scene):
 def kill_and_resume(folder):
     """Kills a 97 x 97 run eight times, resuming it each time from its own
     checkpoint, then lets it finish. Checkpoints at every output time (1e-4
-    s, one explicit step each: 7.6 MB each, flushed to disk); every other kill
+    s, one explicit step each: 7.6 MB each, flushed to disk, about 25 ms); every other kill
     is at a random moment, the others as soon as a write is under way (its
     .partial file exists)."""
     ckp = os.path.join(folder, "killed.ckp")
     grid = ["--scene", "hanging", "--preset", "custom", "--integrator", "explicit-euler", "--resolution", "97", "97",
             "--max-dt", "1e-4"]
-    scene = grid + ["--duration", "0.005", "--output-interval", "1e-4", "--checkpoint-interval", "1e-4",
+    scene = grid + ["--duration", "0.03", "--output-interval", "1e-4", "--checkpoint-interval", "1e-4",
                     "--checkpoint", ckp, "--no-output"]
     rng = random.Random(16)
     kills = mid_write = 0
@@ -124,7 +124,7 @@ def kill_and_resume(folder):
     done = clothsim_run(scene + ["--resume", ckp])
     end = checkpoint_time(ckp)
     print("kill and resume: %d kills, %d during a checkpoint write; the run ended at t = %r s" % (kills, mid_write, end))
-    check(abs(end - 0.005) < 1e-12, "the resumed run ended at %r s, not 0.005 s" % end)
+    check(abs(end - 0.03) < 1e-12, "the resumed run ended at %r s, not 0.03 s" % end)
     check(mid_write >= 1, "no kill hit a checkpoint write (%d kills): the atomic replace went untested" % kills)
 
 
