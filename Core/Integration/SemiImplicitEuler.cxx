@@ -2,6 +2,7 @@
 #include "SemiImplicitEuler.h"
 
 #include "AdaptiveTimeStep.h"
+#include "ObstacleContact.h"
 #include "Parallel.h"
 
 #include <algorithm>
@@ -146,6 +147,25 @@ void firstGuess(const ClothState& s, double h, SemiImplicitWorkspace& ws)
     ws.dv = Eigen::VectorXd::Zero(size);
   }
 }
+/// The strain change of the step as the contacts that follow it will leave
+/// it: the obstacle projection puts a particle that went in back at the
+/// surface while its neighbour past the rim keeps falling, which the step's
+/// own positions do not show. A 40 ms step from rest moves the cloth h^2 g =
+/// 16 mm, and the projection alone stretched a table's rim segments to strain
+/// 0.63 (Custom fabric, 65 x 65): checked on a preview of the contacts, such
+/// a step is retried shorter instead.
+double strainChangeAfterContacts(const StepContext& c, double h)
+{
+  const double own = largestStrainChange(c.state, c.forces);
+  if (c.obstacles.empty())
+  {
+    return own;
+  }
+  ClothState preview = c.state;
+  ContactField contacts;
+  resolveObstacleContacts(preview, c.obstacles, c.model.contact, h, contacts);
+  return std::max(own, largestStrainChange(preview, c.forces));
+}
 } // namespace
 
 SolveReport solveVelocityChange(const ClothState& s, const ForceField& forces, double h,
@@ -193,7 +213,7 @@ StepResult SemiImplicitStepper::advance(StepContext& c, double target)
     if (solve.converged)
     {
       applyVelocityChange(s, Implicit.dv, h);
-      strainChange = largestStrainChange(s, c.forces);
+      strainChange = strainChangeAfterContacts(c, h);
       if (strainChange <= c.control.maxStrainChange)
       {
         c.statistics.last = solve;

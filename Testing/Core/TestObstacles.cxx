@@ -385,6 +385,28 @@ TEST(Obstacles, ClothDropsOntoTheRoundTableAndHangsOverItsEdge)
   EXPECT_LT(s.z[s.grid.index(0, 0)], -0.05);                           // the corners hang over the edge
 }
 
+// The semi-implicit step checks its strain change on a preview of the
+// contacts that follow it: its first 40 ms step from rest moves the sheet
+// h^2 g = 16 mm, the table puts the particles over it back on its top, and the
+// rim's segments were stretched to strain 1.04 (the run diverged at step 0).
+TEST(Obstacles, SemiImplicitStepOverATableRimIsShortenedRatherThanTearingTheCloth)
+{
+  SceneParameters scene;
+  scene.kind = SceneKind::TableDrape;
+  scene.nx = scene.ny = 65;
+  scene.spacing = 1.0 / 64;
+  StepControl control;
+  control.integrator = Integrator::SemiImplicitEuler;
+  control.maxStep = 0.04;
+  Simulation sim(scene, ModelParameters{}, control);
+  for (int frame = 1; frame <= 2; ++frame)
+  {
+    ASSERT_NO_THROW(sim.advanceTo(0.04 * frame));
+    EXPECT_LT(sim.summary().strainMax, 0.05) << "t = " << sim.state().time;
+  }
+  EXPECT_GT(sim.solverStatistics().rejectedSteps, 0); // the 40 ms step was retried shorter
+}
+
 TEST(Obstacles, BoxDistanceIsTheGradientOfItsDistanceFieldWithRoundedEdges)
 {
   // Faces, a rounded edge and the inside against the closed form, then the
