@@ -289,6 +289,12 @@ int vtkClothSimulation::RequestData(
   time = std::max(this->Internals->StartTime, std::min(time, this->Duration));
   if (this->IsKesScene())
   {
+    if ((this->ResumeFrom && *this->ResumeFrom) || this->CheckpointInterval > 0.0)
+    {
+      vtkErrorMacro(<< "ResumeFrom and CheckpointInterval are for the simulated scenes: the KES tests are "
+                       "quasi-static instruments without checkpoints (clear them, or pick another Scene)");
+      return 0;
+    }
     return this->RunKesTest(time, output, loop, obstacles) ? 1 : 0;
   }
 

@@ -55,4 +55,10 @@ with support.CapturedErrors() as errors:
     other.UpdatePipeline(1.0)
 checks.check("Resolution is 13 13 there, 15 13 here" in errors.text, "another resolution is refused: %s" % errors.text[:400])
 checks.check(servermanager.Fetch(other).GetNumberOfPoints() == 0, "and gives no output")
+# The KES instruments have no checkpoints: said, not ignored.
+kes = ClothSimulation(Scene="KES Bending Test (Weft)", ResumeFrom=ckp)
+with support.CapturedErrors() as errors:
+    kes.UpdatePipeline(0.0)
+checks.check("the KES tests are quasi-static instruments without checkpoints" in errors.text,
+             "a KES scene refuses ResumeFrom: %s" % errors.text[:300])
 checks.finish()
