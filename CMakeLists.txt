@@ -16,10 +16,39 @@ endif ()
 include(GNUInstallDirs)
 include(CTest)
 
+# CLOTH_CORE_ONLY: Core and its tests (Testing/Core, Testing/Fuzz) alone, with
+# no ParaView, MPI, Python or VTK: a small build for the sanitizers.
+option(CLOTH_CORE_ONLY "Build only Core and its tests, without ParaView" OFF)
+# CLOTH_SANITIZE: AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer
+# on everything built; undefined behaviour aborts like a memory error instead of
+# printing and going on. float-cast-overflow too, which GCC leaves out of
+# "undefined": a double out of an int's range (a NaN count, 1e308 nodes) cast
+# to int is undefined behaviour the readers must not reach. Core only: Debian's
+# paraview and pvpython are not instrumented, so a sanitized plugin would not
+# load in them without preloading libasan.
+option(CLOTH_SANITIZE "Build with -fsanitize=address,undefined (needs CLOTH_CORE_ONLY)" OFF)
+if (CLOTH_SANITIZE)
+  if (NOT CLOTH_CORE_ONLY)
+    message(FATAL_ERROR "CLOTH_SANITIZE needs CLOTH_CORE_ONLY=ON: ParaView's own binaries are not "
+      "instrumented and cannot load a sanitized plugin")
+  endif ()
+  set(cloth_sanitizer_flags -fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined,float-cast-overflow)
+  add_compile_options(${cloth_sanitizer_flags})
+  add_link_options(${cloth_sanitizer_flags})
+endif ()
+
 find_package(Threads REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 
 add_subdirectory(Core)
+
+if (CLOTH_CORE_ONLY)
+  if (BUILD_TESTING)
+    add_subdirectory(Testing)
+  endif ()
+  return()
+endif ()
 
 # Debian's ParaView/VTK targets link MPI::MPI_C and Python3::Module without
 # finding them for the components used here; find them first, with Debian's own
