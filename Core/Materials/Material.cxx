@@ -68,11 +68,13 @@ double quantityInSI(const std::string& where, const std::string& key, const std:
     }
     throw std::invalid_argument(where + "unit '" + unit + "' is not a unit of " + key + " (use " + accepted + ")");
   }
-  if (!std::isfinite(amount) || amount < 0.0)
+  // Finite in SI too: 1e308 gf/cm/deg is finite as written and infinite in N/m/rad.
+  const double si = amount * factor->second;
+  if (!std::isfinite(amount) || amount < 0.0 || !std::isfinite(si))
   {
     throw std::invalid_argument(where + key + " must be a finite number >= 0, got '" + value + "'");
   }
-  return amount * factor->second;
+  return si;
 }
 
 /// Throws for an empty file, a missing required key or a zero weight.
@@ -171,7 +173,8 @@ void applyMaterial(const Material& material, ModelParameters& model)
   model.bendingRigidityWeft = material.bendingRigidityWeft;
   model.bendingHysteresisWarp = material.bendingHysteresisWarp;
   model.bendingHysteresisWeft = material.bendingHysteresisWeft;
-  model.shearRigidity = 0.5 * (material.shearRigidityWarp + material.shearRigidityWeft);
+  // Halves first: the sum of two values near the largest double overflows.
+  model.shearRigidity = 0.5 * material.shearRigidityWarp + 0.5 * material.shearRigidityWeft;
   model.shearHysteresis = material.shearHysteresis;
   if (material.c0 > 0.0)
   {

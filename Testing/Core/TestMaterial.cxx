@@ -11,6 +11,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 using namespace cloth;
@@ -121,6 +122,31 @@ TEST(Material, UnitsConvertAndApplyToTheModel)
   EXPECT_EQ(model.bendingRigidityWeft, m.bendingRigidityWeft);
   EXPECT_NEAR(model.shearRigidity, 0.5 * (kes::shearRigidity(1.0) + 50.0), 1e-12);
   EXPECT_EQ(model.c0, c0); // not in the file: kept
+}
+
+TEST(Material, NumbersNearTheLargestDoubleAreRefusedOrKeptFinite)
+{
+  // 1e308 gf/cm/deg is a finite number that is infinite in N/m/rad.
+  std::string overflowing = goodFile;
+  overflowing.replace(overflowing.find("G_warp = 1 "), 11, "G_warp = 1e308 ");
+  std::istringstream in(overflowing);
+  try
+  {
+    parseMaterial(in, "overflow.kes");
+    ADD_FAILURE() << "an infinite G was accepted";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("overflow.kes:6: G_warp must be a finite number"), std::string::npos)
+      << e.what();
+  }
+  // Two shear rigidities near the largest double have a finite mean.
+  Material huge;
+  huge.arealDensity = 0.1;
+  huge.shearRigidityWarp = huge.shearRigidityWeft = 1.5e308;
+  ModelParameters model;
+  applyMaterial(huge, model);
+  EXPECT_EQ(model.shearRigidity, 1.5e308);
 }
 
 TEST(Material, BadFilesNameTheFileAndLine)
