@@ -198,6 +198,12 @@ KesLoopFit fitKesLoop(const std::string& path)
   KesLoopFit fit;
   fit.bending = header.bending;
   fitTwoLines(readRows(in, path, number, header), fit);
+  // Finite cells can still overflow in SI or in the sums of squares (1e308).
+  if (!std::isfinite(fit.rigidity) || !std::isfinite(fit.width) || !std::isfinite(fit.rmsError) ||
+    !std::isfinite(fit.maxError))
+  {
+    throw std::invalid_argument(path + ": the loop's numbers are too large to fit (the fit is not finite)");
+  }
   return fit;
 }
 

@@ -63,6 +63,9 @@ TEST(KesLoopFit, BadFilesNameTheFileAndLine)
     { "monotone.csv", header + "0.5, 0.2, loading\n0.4, 0.2, loading\n", ":3: not monotone" },
     { "onebranch.csv", header + "0.5, 0.2, loading\n1.0, 0.3, loading\n1.5, 0.4, loading\n",
       ": a loop needs at least 3 points with both loading and unloading rows" },
+    // Finite cells whose squares overflow in the fit.
+    { "huge.csv", header + "0.5, 1e308, loading\n1.0, -1e308, loading\n0.5, 1e308, unloading\n",
+      ": the loop's numbers are too large to fit" },
   };
   for (const auto& c : cases)
   {
