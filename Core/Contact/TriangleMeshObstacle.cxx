@@ -263,18 +263,28 @@ void TriangleMeshObstacle::setMotion(double t0, std::vector<Vec3> begin, double 
   {
     throw std::invalid_argument("a moving obstacle needs its second time after the first");
   }
-  T0 = t0;
-  T1 = t1;
-  SpeedMax = 0.0;
+  // Checked before anything changes, so that a refused motion leaves the
+  // obstacle as it was.
+  std::vector<Vec3> velocities(Vertices.size());
+  double speedMax = 0.0;
   for (std::size_t v = 0; v < Vertices.size(); ++v)
   {
     if (!isFinite(begin[v]) || !isFinite(end[v]))
     {
       throw std::invalid_argument("the obstacle mesh has a vertex that is NaN or infinite");
     }
-    Velocities[v] = (1.0 / (t1 - t0)) * (end[v] - begin[v]);
-    SpeedMax = std::max(SpeedMax, norm(Velocities[v]));
+    velocities[v] = (1.0 / (t1 - t0)) * (end[v] - begin[v]);
+    const double speed = norm(velocities[v]);
+    if (!std::isfinite(speed))
+    {
+      throw std::invalid_argument("the obstacle mesh moves too far too fast: a vertex's speed is not a finite number of m/s");
+    }
+    speedMax = std::max(speedMax, speed);
   }
+  T0 = t0;
+  T1 = t1;
+  SpeedMax = speedMax;
+  Velocities = std::move(velocities);
   Begin = std::move(begin);
   End = std::move(end);
   moveTo(t0);

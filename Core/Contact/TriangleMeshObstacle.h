@@ -28,7 +28,9 @@ public:
 
   /// The vertices at time t0 are `begin` and at t1 `end` (same count as the
   /// mesh, t1 > t0, s); moveTo interpolates linearly and holds the ends outside
-  /// [t0, t1]. Throws std::invalid_argument on a count mismatch.
+  /// [t0, t1]. Throws std::invalid_argument, and changes nothing, on a count
+  /// mismatch, t1 not after t0, a non-finite vertex or a speed that is not
+  /// finite.
   void setMotion(double t0, std::vector<Vec3> begin, double t1, std::vector<Vec3> end);
 
   void moveTo(double time) override;

@@ -209,6 +209,18 @@ TEST(Obstacles, MovingMeshInterpolatesItsPointsAndReportsTheirVelocity)
   ASSERT_TRUE(mesh.nearest({ 0.0, 0.0, 0.5 }, Infinity, sp));
   EXPECT_NEAR(sp.distance, 0.3, 1e-14);
   EXPECT_THROW(mesh.setMotion(0.0, start, 1.0, { start[0] }), std::invalid_argument);
+  // A refused motion changes nothing: a NaN vertex after a still one, a speed
+  // that overflows.
+  std::vector<Vec3> spoilt = start;
+  spoilt[1].y = std::nan("");
+  EXPECT_THROW(mesh.setMotion(0.0, start, 1.0, spoilt), std::invalid_argument);
+  std::vector<Vec3> far = start;
+  far[2].x = 1e300;
+  EXPECT_THROW(mesh.setMotion(0.0, start, 1e-10, far), std::invalid_argument);
+  EXPECT_NEAR(mesh.speedMax(), 0.4, 1e-14);
+  mesh.moveTo(1.25);
+  ASSERT_TRUE(mesh.nearest({ 0.0, 0.0, 0.5 }, Infinity, sp));
+  EXPECT_NEAR(sp.velocity.z, 0.4, 1e-14);
 }
 
 class DropOnSphere : public ::testing::TestWithParam<Integrator>
