@@ -153,6 +153,11 @@ FabricTable readFabricTable(const std::string& path)
   {
     throw std::invalid_argument(path + ": cannot open the fabric table");
   }
+  return parseFabricTable(in, path);
+}
+
+FabricTable parseFabricTable(std::istream& in, const std::string& path)
+{
   FabricTable table;
   table.path = path;
   std::vector<Column> columns;

@@ -25,6 +25,7 @@
 
 #include "Material.h"
 
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -51,5 +52,9 @@ struct FabricTable
 /// Reads a fabric table; throws std::invalid_argument naming the file and
 /// line (and the column) for anything malformed, unknown or missing.
 FabricTable readFabricTable(const std::string& path);
+
+/// The same from a stream; `origin` names it in the messages and is the
+/// table's path.
+FabricTable parseFabricTable(std::istream& in, const std::string& origin);
 
 } // namespace cloth

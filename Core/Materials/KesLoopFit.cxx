@@ -193,6 +193,11 @@ KesLoopFit fitKesLoop(const std::string& path)
   {
     throw std::invalid_argument(path + ": cannot open the KES loop file");
   }
+  return fitKesLoop(in, path);
+}
+
+KesLoopFit fitKesLoop(std::istream& in, const std::string& path)
+{
   int number = 0; // lines read, for the messages
   const LoopHeader header = readHeader(in, path, number);
   KesLoopFit fit;

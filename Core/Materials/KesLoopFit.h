@@ -17,6 +17,7 @@
 
 #include "SimulationParameters.h"
 
+#include <istream>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -47,6 +48,9 @@ struct KesLoopFit
 /// Reads and fits a loop file; throws std::invalid_argument naming the file and
 /// line for a malformed, empty or non-monotone file or an unknown unit.
 KesLoopFit fitKesLoop(const std::string& path);
+
+/// The same from a stream; `origin` names it in the messages.
+KesLoopFit fitKesLoop(std::istream& in, const std::string& origin);
 
 /// The columns of a loop in KES units, as the CSV header names them, with the
 /// size of each unit in SI (curvature [1/cm] and moment [gf*cm/cm], or angle
