@@ -53,6 +53,15 @@ void validateGrid(const ClothGrid& grid, const MemoryBudget& budget)
     throw std::invalid_argument(
       "Spacing must be a positive, finite length in m (got " + std::to_string(grid.spacing) + ")");
   }
+  // A finite Spacing can still give a sheet too large for a double (1e308 m),
+  // and then obstacles sized from it with infinite corners.
+  if (!std::isfinite(grid.area()))
+  {
+    std::ostringstream msg;
+    msg << "Spacing " << grid.spacing << " m is too large for Resolution " << grid.nx << " x " << grid.ny
+        << ": the cloth's area is not a finite number of m^2";
+    throw std::invalid_argument(msg.str());
+  }
   requireFits(grid, budget);
 }
 
