@@ -3,6 +3,7 @@
 #include "KesInstrument.h"
 
 #include "KesUnits.h"
+#include "Stepper.h"
 
 #include <cmath>
 #include <limits>
@@ -156,8 +157,19 @@ void KesInstrument::sample(double fraction)
   {
     work += Forces.fx[p] * (ax[p] - bx[p]) + Forces.fy[p] * (ay[p] - by[p]) + Forces.fz[p] * (az[p] - bz[p]);
   }
+  const double response = -work / (2.0 * h) / Area;
+  if (!Summary.finite || !std::isfinite(response))
+  {
+    // As Simulation does for a diverged step: a fabric value too large for
+    // the forces' arithmetic must not reach the loop as NaN or infinity.
+    std::ostringstream msg;
+    msg << "the KES test's forces are not finite at " << (isBending(Kind) ? "curvature " : "shear angle ") << q
+        << (isBending(Kind) ? " 1/m" : " rad") << ": a fabric value is too large (check kBending, kShear, "
+        << "BiasBendingRatio, M, F, C0 or the material)";
+    throw SimulationError(msg.str());
+  }
   const bool loading = fraction <= 0.25 || fraction > 0.75;
-  Loop.push_back({ q, -work / (2.0 * h) / Area, loading });
+  Loop.push_back({ q, response, loading });
   Fraction = fraction;
 }
 

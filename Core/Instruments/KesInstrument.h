@@ -72,6 +72,8 @@ public:
   /// Moves the specimen on to `fraction` (0..1) of the cycle, recording the loop
   /// at the samples in between (every max / SamplesPerQuarter) and at `fraction`
   /// itself. Earlier fractions are an error: the front end rebuilds instead.
+  /// Throws SimulationError (Stepper.h) when the forces at a sample are not
+  /// finite (a fabric value too large for their arithmetic).
   void advanceTo(double fraction);
 
   double fraction() const { return Fraction; }

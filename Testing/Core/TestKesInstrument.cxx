@@ -8,6 +8,8 @@
 #include "KesLoopFit.h"
 #include "KesUnits.h"
 #include "Material.h"
+#include "Stepper.h"
+#include "TestUtilities.h"
 
 #include <gtest/gtest.h>
 
@@ -179,4 +181,22 @@ TEST(KesInstrument, BadSpecimensNameTheResolution)
   ModelParameters bad;
   bad.bendingRigidityWeft = -1.0;
   EXPECT_THROW(KesInstrument(KesTestKind::Shear, 4, 4, bad), std::invalid_argument);
+}
+
+TEST(KesInstrument, ForcesTooLargeForADoubleAreAnErrorNotANaNInTheLoop)
+{
+  // Valid (finite, >= 0), but the twist rigidity overflows the forces (already
+  // at the flat start: 0 times infinity).
+  ModelParameters model = fixtures::cotton();
+  model.biasBendingRatio = 1e308;
+  try
+  {
+    KesInstrument test(KesTestKind::Shear, 4, 3, model);
+    test.advanceTo(0.1);
+    ADD_FAILURE() << "a loop with forces that are not finite was recorded";
+  }
+  catch (const SimulationError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("BiasBendingRatio"), std::string::npos) << e.what();
+  }
 }
