@@ -6,6 +6,7 @@
 #include "SceneFactory.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <utility>
@@ -187,15 +188,22 @@ bool Simulation::advanceTo(double time, const ProgressCallback& progress)
 
   try
   {
-    long long stepsThisCall = 0;
+    // Progress by the clock, not by the step count: a step takes from a
+    // microsecond (a small explicit grid) to seconds (a large implicit one),
+    // and the front end's abort must be seen within a fraction of a second.
+    using Clock = std::chrono::steady_clock;
+    const auto interval = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(ProgressInterval));
+    Clock::time_point lastReport = Clock::now();
     while (State.time < time)
     {
       step(time);
-      ++stepsThisCall;
-      if (progress && (stepsThisCall % 256) == 0 &&
-        !progress((State.time - start) / (time - start)))
+      if (progress && Clock::now() - lastReport >= interval)
       {
-        return false;
+        lastReport = Clock::now();
+        if (!progress((State.time - start) / (time - start)))
+        {
+          return false;
+        }
       }
     }
   }

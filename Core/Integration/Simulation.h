@@ -19,8 +19,10 @@
 namespace cloth
 {
 
-/// Called now and then during advanceTo with the fraction done (0..1) of that
-/// call; returning false stops the run early at a consistent step.
+/// Called during advanceTo with the fraction done (0..1) of that call, after
+/// the first step that ends Simulation::ProgressInterval or more after the
+/// last call (and at the end); returning false stops the run early at a
+/// consistent step.
 using ProgressCallback = std::function<bool(double fraction)>;
 
 class Simulation
@@ -44,6 +46,9 @@ public:
   /// without a step. Returns false when the progress callback asked to stop
   /// (state is then at an intermediate step).
   bool advanceTo(double time, const ProgressCallback& progress = {});
+
+  /// Seconds of wall time between two calls of advanceTo's progress callback.
+  static constexpr double ProgressInterval = 0.05;
 
   /// Relative round-off below which a requested time counts as the current one.
   static constexpr double TimeRoundOff = 1e-12;
