@@ -277,7 +277,8 @@ void TriangleMeshObstacle::setMotion(double t0, std::vector<Vec3> begin, double 
     const double speed = norm(velocities[v]);
     if (!std::isfinite(speed))
     {
-      throw std::invalid_argument("the obstacle mesh moves too far too fast: a vertex's speed is not a finite number of m/s");
+      throw std::invalid_argument(
+        "the obstacle mesh moves too far too fast: a vertex's speed is not a finite number of m/s");
     }
     speedMax = std::max(speedMax, speed);
   }
