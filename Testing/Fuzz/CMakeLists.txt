@@ -28,3 +28,13 @@ foreach (target IN ITEMS FuzzMaterialFile FuzzFabricTable FuzzKesLoop FuzzMeshOb
   set_tests_properties(Fuzz.${target} PROPERTIES TIMEOUT ${timeout})
 endforeach ()
 
+# The randomized parameter test (TestRandomParameters.cxx; its environment
+# variables set the case count, the seed and the time bound of a case).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_executable(ClothRandomParameterTests TestRandomParameters.cxx RandomProperties.cxx FrontEndInputs.cxx)
+target_link_libraries(ClothRandomParameterTests PRIVATE ClothFuzzSupport GTest::gtest_main)
+target_compile_options(ClothRandomParameterTests PRIVATE -Wall -Wextra)
+target_compile_definitions(ClothRandomParameterTests PRIVATE "CLOTH_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
+gtest_discover_tests(ClothRandomParameterTests TEST_PREFIX "Fuzz." DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 1200)
