@@ -29,6 +29,7 @@ slow=(
   'TenSecondsAtTheDefaults\..*/(Hanging|SphereDrape|Cusick_custom|Cusick_wool)'
   'Core\.Integrators\.(SemiImplicitRunsStiffCottonWithSteps20TimesTheExplicitLimit|EnergyWithoutDissipationOver10000Steps)'  # 35 s, 24 s
   'Core\.WaveScene\.ReturnsFlatWithoutHysteresisAndStaysDeformedWithIt'  # 21 s
+  'Core\.Soak\.SphereDrapeStaysBoundedForManySteps'  # 10^4 Newton steps: 10 s in Release
 )
 exclude=$(IFS='|'; echo "${slow[*]}")
 

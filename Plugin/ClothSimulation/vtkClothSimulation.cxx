@@ -126,6 +126,7 @@ bool vtkClothSimulation::CheckTimeProperties()
   try
   {
     cloth::validateOutputTimes(this->Duration, this->OutputInterval);
+    cloth::requireValid(cloth::ParameterId::CheckpointInterval, this->CheckpointInterval);
   }
   catch (const std::invalid_argument& e)
   {

@@ -112,6 +112,11 @@ bool setTime(const PropertyValues& p, ParameterId id, FrontEndInputs& inputs)
     case ParameterId::CFL: control.cfl = p.get(id); return true;
     case ParameterId::MinTimeStep: control.minStep = p.get(id); return true;
     case ParameterId::MaxTimeStep: control.maxStep = p.get(id); return true;
+    // The front ends check the interval (CheckTimeProperties); the
+    // checkpoint files are the front ends' own, not Core's inputs.
+    case ParameterId::CheckpointInterval: requireValid(id, p.get(id)); return true;
+    case ParameterId::CheckpointFile:
+    case ParameterId::ResumeFrom: return true;
     default: return false;
   }
 }

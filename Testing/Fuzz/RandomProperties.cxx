@@ -175,7 +175,10 @@ PropertyValues randomProperties(std::mt19937_64& rng, const std::string& dataDir
           value[c] = chance(rng, 0.5) ? 1.0 : 0.0;
           break;
         case ParameterType::File:
-          p.materialFile = materialFile(rng, dataDir, p.extremeRate);
+          if (static_cast<ParameterId>(k) == ParameterId::MaterialFile)
+          {
+            p.materialFile = materialFile(rng, dataDir, p.extremeRate);
+          }
           break;
       }
     }
@@ -193,7 +196,7 @@ std::string describe(const PropertyValues& p)
     text += std::string(k == 0 ? "" : " ") + entry.name + "=";
     if (entry.type == ParameterType::File)
     {
-      text += "'" + p.materialFile + "'";
+      text += static_cast<ParameterId>(k) == ParameterId::MaterialFile ? "'" + p.materialFile + "'" : "''";
       continue;
     }
     for (int c = 0; c < entry.components; ++c)
