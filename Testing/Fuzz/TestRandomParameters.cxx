@@ -19,8 +19,9 @@
 // Environment: CLOTH_RANDOM_PARAMETER_CASES (default 10000),
 // CLOTH_RANDOM_PARAMETER_SEED (default 1), CLOTH_RANDOM_CASE_SECONDS (the
 // time bound of a case, default 0.05), CLOTH_RANDOM_HANG_SECONDS (the hang
-// bound, default 60), CLOTH_RANDOM_PARAMETER_CASE (run that case alone and
-// print it).
+// bound, default 120: seed 1's slowest case, NewtonMaxIterations INT_MAX,
+// takes 16 s alone and 31 s beside a build), CLOTH_RANDOM_PARAMETER_CASE (run
+// that case alone and print it).
 #include "FrontEndInputs.h"
 #include "ItemGenerator.h"
 #include "KesInstrument.h"
@@ -285,7 +286,7 @@ TEST(RandomParameters, EveryCombinationIsRefusedByNameOrRunsFinite)
   const auto cases = static_cast<long long>(environmentNumber("CLOTH_RANDOM_PARAMETER_CASES", 10000));
   const auto seed = static_cast<std::uint64_t>(environmentNumber("CLOTH_RANDOM_PARAMETER_SEED", 1));
   const double bound = environmentNumber("CLOTH_RANDOM_CASE_SECONDS", 0.05);
-  const double hang = environmentNumber("CLOTH_RANDOM_HANG_SECONDS", 60.0);
+  const double hang = environmentNumber("CLOTH_RANDOM_HANG_SECONDS", 120.0);
   const auto only = static_cast<long long>(environmentNumber("CLOTH_RANDOM_PARAMETER_CASE", -1));
   Tally tally;
   const Case* current = nullptr;
