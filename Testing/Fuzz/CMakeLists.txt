@@ -2,7 +2,8 @@
 # random parameters"): one executable per reader, each run by ctest for a time
 # budget. The sanitizer build (CLOTH_SANITIZE) is where they find memory
 # errors; CI runs them there.
-add_library(ClothFuzzSupport STATIC FuzzDriver.cxx TextMutator.cxx MaterialChecks.cxx MeshCase.cxx Watchdog.cxx)
+add_library(ClothFuzzSupport STATIC
+  FuzzDriver.cxx MaterialChecks.cxx MeshCase.cxx ReaderTarget.cxx TextMutator.cxx Watchdog.cxx)
 target_link_libraries(ClothFuzzSupport PUBLIC ClothCore Threads::Threads)
 target_compile_options(ClothFuzzSupport PRIVATE -Wall -Wextra)
 

@@ -3,10 +3,10 @@
 #include "FabricTable.h"
 #include "FuzzDriver.h"
 #include "MaterialChecks.h"
+#include "ReaderTarget.h"
 #include "TextMutator.h"
 
 #include <cmath>
-#include <sstream>
 
 namespace
 {
@@ -36,15 +36,9 @@ void requireValidTable(const cloth::FabricTable& table)
 int main(int argc, char** argv)
 {
   using namespace cloth;
-  const std::vector<std::string> corpus = fuzz::readCorpus(
-    { CLOTH_DATA_DIR "/validation/petrak-2021.csv", CLOTH_DATA_DIR "/validation/buyukaslan-2018.csv" });
-  const fuzz::FuzzTarget target{ "FuzzFabricTable",
-    [&](std::mt19937_64& rng) { return fuzz::mutateText(corpus, rng); },
-    [](const std::string& input) {
-      return fuzz::acceptedOrRejected([&] {
-        std::istringstream in(input);
-        requireValidTable(parseFabricTable(in, "fuzzed.csv"));
-      });
-    } };
+  const fuzz::FuzzTarget target = fuzz::readerTarget("FuzzFabricTable",
+    fuzz::readCorpus(
+      { CLOTH_DATA_DIR "/validation/petrak-2021.csv", CLOTH_DATA_DIR "/validation/buyukaslan-2018.csv" }),
+    [](std::istream& in) { requireValidTable(parseFabricTable(in, "fuzzed.csv")); });
   return fuzz::runFuzzer(argc, argv, target);
 }

@@ -3,6 +3,7 @@
 // writeKesLoop writes it (what ParaView's KES Loop table saves).
 #include "FuzzDriver.h"
 #include "KesLoopFit.h"
+#include "ReaderTarget.h"
 #include "TextMutator.h"
 
 #include <cmath>
@@ -50,12 +51,7 @@ int main(int argc, char** argv)
   using namespace cloth;
   std::vector<std::string> corpus = fuzz::readCorpus({ CLOTH_DATA_DIR "/materials/cotton-bending-loop.csv" });
   corpus.push_back(shearLoopText());
-  const fuzz::FuzzTarget target{ "FuzzKesLoop", [&](std::mt19937_64& rng) { return fuzz::mutateText(corpus, rng); },
-    [](const std::string& input) {
-      return fuzz::acceptedOrRejected([&] {
-        std::istringstream in(input);
-        requireValidFit(fitKesLoop(in, "fuzzed.csv"));
-      });
-    } };
+  const fuzz::FuzzTarget target = fuzz::readerTarget("FuzzKesLoop", std::move(corpus),
+    [](std::istream& in) { requireValidFit(fitKesLoop(in, "fuzzed.csv")); });
   return fuzz::runFuzzer(argc, argv, target);
 }
