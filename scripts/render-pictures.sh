@@ -12,5 +12,5 @@ if [ "${1:-}" = "--coarse" ]; then
 fi
 outdir=${1:-docs/images}
 plugin=${BUILD_DIR:-build}/lib/paraview-5.11/plugins/ClothSimulation/ClothSimulation.so
-exec xvfb-run -a -s "-screen 0 1280x1024x24" pvbatch --force-offscreen-rendering \
+exec xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" pvbatch --force-offscreen-rendering \
   scripts/render-pictures.py "$plugin" "$outdir" "${coarse[@]}"
