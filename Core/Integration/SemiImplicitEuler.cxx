@@ -2,7 +2,6 @@
 #include "SemiImplicitEuler.h"
 
 #include "AdaptiveTimeStep.h"
-#include "ObstacleContact.h"
 #include "Parallel.h"
 
 #include <algorithm>
@@ -154,17 +153,16 @@ void firstGuess(const ClothState& s, double h, SemiImplicitWorkspace& ws)
 /// 16 mm, and the projection alone stretched a table's rim segments to strain
 /// 0.63 (Custom fabric, 65 x 65): checked on a preview of the contacts, such
 /// a step is retried shorter instead.
-double strainChangeAfterContacts(const StepContext& c, double h)
+double strainChangeAfterContacts(const StepContext& c, double h, SemiImplicitWorkspace& ws)
 {
   const double own = largestStrainChange(c.state, c.forces);
   if (c.obstacles.empty())
   {
     return own;
   }
-  ClothState preview = c.state;
-  ContactField contacts;
-  resolveObstacleContacts(preview, c.obstacles, c.model.contact, h, contacts);
-  return std::max(own, largestStrainChange(preview, c.forces));
+  ws.contactPreview = c.state;
+  resolveObstacleContacts(ws.contactPreview, c.obstacles, c.model.contact, h, ws.previewContacts);
+  return std::max(own, largestStrainChange(ws.contactPreview, c.forces));
 }
 } // namespace
 
@@ -213,7 +211,7 @@ StepResult SemiImplicitStepper::advance(StepContext& c, double target)
     if (solve.converged)
     {
       applyVelocityChange(s, Implicit.dv, h);
-      strainChange = strainChangeAfterContacts(c, h);
+      strainChange = strainChangeAfterContacts(c, h, Implicit);
       if (strainChange <= c.control.maxStrainChange)
       {
         c.statistics.last = solve;

@@ -14,6 +14,7 @@
 #include "ForceAssembly.h"
 #include "ForceJacobian.h"
 #include "LinearSolve.h"
+#include "ObstacleContact.h"
 #include "SimulationParameters.h"
 #include "Stepper.h"
 
@@ -32,6 +33,10 @@ struct SemiImplicitWorkspace
   // set by the caller when it accepts a step.
   Eigen::VectorXd lastDv;
   double lastStep = 0.0;
+  // The step's end with the obstacle contacts applied, for its strain check
+  // (kept here so that each try reuses the arrays instead of allocating them).
+  ClothState contactPreview;
+  ContactField previewContacts;
 };
 
 /// Solves eq. 24 for a step of h (s) from `state`, whose forces and Definite
