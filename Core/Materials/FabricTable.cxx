@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -117,6 +118,12 @@ MeasuredFabric readRow(const std::vector<Column>& columns, const std::vector<std
       const double value = drapeValue(c, cells[k], where);
       if (c.name == "nodes")
       {
+        // Beyond an int the cast is undefined behaviour, not a large count.
+        if (value > std::numeric_limits<int>::max())
+        {
+          throw std::invalid_argument(where + "nodes must be at most " +
+            std::to_string(std::numeric_limits<int>::max()) + ", got '" + cells[k] + "'");
+        }
         fabric.nodes = static_cast<int>(value);
       }
       else

@@ -117,6 +117,9 @@ TEST(FabricTable, MalformedTablesNameTheFileAndLine)
     { "dcunit.csv", "# source: a test\nfabric,DC [mm]\n", "dcunit.csv:2: unit 'mm' is not a unit of DC" },
     { "nodc.csv", "# source: a test\nfabric,W [g/m^2]\n", "nodc.csv:2: missing column 'DC'" },
     { "negative.csv", Header + "A,120,1,1,40,-5\n", "negative.csv:3: DC must be a finite number >= 0" },
+    { "nodes.csv", "# source: a test\nfabric,W [g/m^2],B_warp [uN*m],B_weft [uN*m],G [N/m],DC [1],nodes\n"
+                   "A,120,1,1,40,0.5,1e308\n",
+      "nodes.csv:3: nodes must be at most 2147483647" },
     { "missing.csv", "# source: a test\nfabric,W [g/m^2],DC [%]\nA,120,50\n", "missing.csv:3: missing key 'B_warp'" },
     { "empty.csv", "# source: a test\n" + Header.substr(17), "no fabric rows" },
   };
