@@ -1,5 +1,5 @@
 // Fuzz target of the fabric table reader (FabricTable.h, parseFabricTable):
-// mutated Data/validation/*.csv tables.
+// mutated Data/validation/*.csv tables and a table of every column.
 #include "FabricTable.h"
 #include "FuzzDriver.h"
 #include "MaterialChecks.h"
@@ -31,14 +31,26 @@ void requireValidTable(const cloth::FabricTable& table)
   }
 }
 
+/// A table with the columns the shipped ones lack (KES units, hysteresis,
+/// G per direction, DC in %, nodes, diameters in m, an ignored column, a
+/// quoted cell), so that the mutations reach their code too.
+const char* const EveryColumnTable =
+  "# source: a synthetic table for the fuzz corpus\n"
+  "# ignore: note\n"
+  "fabric,W [mg/cm^2],B_warp [gf*cm^2/cm],B_weft [gf*cm^2/cm],2HB_warp [gf*cm/cm],2HB_weft [gf*cm/cm],"
+  "G_warp [gf/cm/deg],G_weft [gf/cm/deg],2HG [gf/cm],2HG5 [gf/cm],DC [%],nodes,specimen [m],support [m],note\n"
+  "\"A\",12,0.2,0.1,0.2,0.1,1.5,1.2,2.0,4.0,55,7,0.3,0.18,plain\n"
+  "B,20,0.05,0.04,0.03,0.02,0.5,0.6,1.0,2.0,30.5,9,0.36,0.18,twill\n";
+
 } // namespace
 
 int main(int argc, char** argv)
 {
   using namespace cloth;
-  const fuzz::FuzzTarget target = fuzz::readerTarget("FuzzFabricTable",
-    fuzz::readCorpus(
-      { CLOTH_DATA_DIR "/validation/petrak-2021.csv", CLOTH_DATA_DIR "/validation/buyukaslan-2018.csv" }),
+  std::vector<std::string> corpus = fuzz::readCorpus(
+    { CLOTH_DATA_DIR "/validation/petrak-2021.csv", CLOTH_DATA_DIR "/validation/buyukaslan-2018.csv" });
+  corpus.push_back(EveryColumnTable);
+  const fuzz::FuzzTarget target = fuzz::readerTarget("FuzzFabricTable", std::move(corpus),
     [](std::istream& in) { requireValidTable(parseFabricTable(in, "fuzzed.csv")); });
   return fuzz::runFuzzer(argc, argv, target);
 }
