@@ -1,6 +1,7 @@
 // Fuzz target of the measured KES loop reader and fit (KesLoopFit.h,
-// fitKesLoop): mutated loops, the shipped bending loop and a shear loop as
-// writeKesLoop writes it (what ParaView's KES Loop table saves).
+// fitKesLoop): mutated loops, the shipped bending loop, a shear loop as
+// writeKesLoop writes it (what ParaView's KES Loop table saves) and a quoted
+// loop in SI units.
 #include "FuzzDriver.h"
 #include "KesLoopFit.h"
 #include "ReaderTarget.h"
@@ -34,6 +35,16 @@ std::string shearLoopText()
   return text.str();
 }
 
+/// A bending loop in SI units with every cell quoted, as ParaView's CSV
+/// writer saves the KES Loop table with its columns renamed.
+const char* const QuotedSiLoop = "\"curvature [1/m]\",\"moment [N]\",\"branch\"\n"
+                                 "\"0\",\"0.001\",\"loading\"\n"
+                                 "\"100\",\"0.003\",\"loading\"\n"
+                                 "\"250\",\"0.006\",\"loading\"\n"
+                                 "\"100\",\"0.001\",\"unloading\"\n"
+                                 "\"-250\",\"-0.006\",\"unloading\"\n"
+                                 "\"0\",\"0.001\",\"loading\"\n";
+
 /// What an accepted fit must be: finite numbers from at least 3 points.
 void requireValidFit(const cloth::KesLoopFit& fit)
 {
@@ -51,6 +62,7 @@ int main(int argc, char** argv)
   using namespace cloth;
   std::vector<std::string> corpus = fuzz::readCorpus({ CLOTH_DATA_DIR "/materials/cotton-bending-loop.csv" });
   corpus.push_back(shearLoopText());
+  corpus.push_back(QuotedSiLoop);
   const fuzz::FuzzTarget target = fuzz::readerTarget("FuzzKesLoop", std::move(corpus),
     [](std::istream& in) { requireValidFit(fitKesLoop(in, "fuzzed.csv")); });
   return fuzz::runFuzzer(argc, argv, target);
