@@ -2,6 +2,7 @@
 #include "ClothGrid.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -54,12 +55,16 @@ void validateGrid(const ClothGrid& grid, const MemoryBudget& budget)
       "Spacing must be a positive, finite length in m (got " + std::to_string(grid.spacing) + ")");
   }
   // A finite Spacing can still give a sheet too large for a double (1e308 m),
-  // and then obstacles sized from it with infinite corners.
-  if (!std::isfinite(grid.area()))
+  // or masses (w sigma^2) that underflow (a denormal Spacing), and then
+  // obstacles sized from it with infinite or zero sides.
+  const bool tooLarge = !std::isfinite(grid.area());
+  if (tooLarge || !(grid.spacing * grid.spacing >= std::numeric_limits<double>::min()))
   {
     std::ostringstream msg;
-    msg << "Spacing " << grid.spacing << " m is too large for Resolution " << grid.nx << " x " << grid.ny
-        << ": the cloth's area is not a finite number of m^2";
+    msg << "Spacing " << grid.spacing << " m is too " << (tooLarge ? "large" : "small") << " for Resolution "
+        << grid.nx << " x " << grid.ny
+        << (tooLarge ? ": the cloth's area is not a finite number of m^2"
+                     : ": its square is below the smallest normal double (Spacing >= 1.5e-154 m)");
     throw std::invalid_argument(msg.str());
   }
   requireFits(grid, budget);

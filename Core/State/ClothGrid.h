@@ -34,7 +34,7 @@ constexpr double BytesPerParticle = 8192.0;
 
 /// Throws std::invalid_argument naming the problem when the grid cannot carry the
 /// model (fewer than 2 particles in a direction, non-finite or non-positive sigma,
-/// an area that is not finite)
+/// an area that is not finite, a sigma^2 below the smallest normal double)
 /// or would need more memory than `budget` (BytesPerParticle each; the message
 /// gives the need, what is available and the largest square grid that fits).
 void validateGrid(const ClothGrid& grid, const MemoryBudget& budget);

@@ -44,6 +44,8 @@ TEST(ClothGrid, RejectsDegenerateGrids)
   EXPECT_THROW(validateGrid(ClothGrid{ 10, 10, std::nan("") }), std::invalid_argument);
   // Finite, but the sheet's area is not (the double tray's boxes were sized from it).
   EXPECT_THROW(validateGrid(ClothGrid{ 9, 3, 1e308 }), std::invalid_argument);
+  // Positive, but its square (the masses) underflows to 0.
+  EXPECT_THROW(validateGrid(ClothGrid{ 2, 6, 4.9e-324 }), std::invalid_argument);
   EXPECT_NO_THROW(validateGrid(ClothGrid{ 2, 2, 0.01 }));
 }
 
