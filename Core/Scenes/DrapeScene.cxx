@@ -1,6 +1,7 @@
 // Initial states and obstacles of the drape scenes.
 #include "DrapeScene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -39,7 +40,9 @@ std::array<Bounds, 2> doubleTrays(const SceneParameters& scene)
 
 double doubleTrayRimRadius(const SceneParameters& scene)
 {
-  return 0.02 * (scene.nx - 1) * scene.spacing;
+  // Of the smaller side: the trays are 0.6 D deep, and a rim of 0.02 W does
+  // not fit a tray of a sheet more than 15 times wider than deep.
+  return 0.02 * std::min(scene.nx - 1, scene.ny - 1) * scene.spacing;
 }
 
 std::vector<double> cutSpecimenMasses(const ClothState& s, double arealDensity)

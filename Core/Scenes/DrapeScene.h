@@ -55,8 +55,8 @@ inline const double CusickSupportRadius = cusickSupportRadius(SceneParameters{})
 /// 0.25 W high, 0.6 D deep, 0.2 W apart, so that 0.1 W of the sheet overhangs
 /// their outer edges and 0.2 D their front and back.
 std::array<Bounds, 2> doubleTrays(const SceneParameters& scene);
-/// The radius their edges are rounded to, m: 0.02 W (a sharp edge would fold
-/// the cloth over a single segment).
+/// The radius their edges are rounded to, m: 0.02 of the sheet's smaller
+/// side, W or D (a sharp edge would fold the cloth over a single segment).
 double doubleTrayRimRadius(const SceneParameters& scene);
 
 /// The obstacle's radius the scene uses, m.

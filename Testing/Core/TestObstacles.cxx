@@ -438,6 +438,19 @@ TEST(Obstacles, BoxDistanceIsTheGradientOfItsDistanceFieldWithRoundedEdges)
   EXPECT_THROW(BoxObstacle(Bounds{ { 0, 0, 0 }, { -0.1, 0.1, 0.1 } }), std::invalid_argument);
 }
 
+TEST(Obstacles, DoubleTrayOfANarrowSheetHasRimsItsTraysCanCarry)
+{
+  // 30 cells wide, 2 deep: the trays are 0.6 of 2 cells deep, too shallow for
+  // a rim of 0.02 of the width on both sides.
+  SceneParameters scene;
+  scene.kind = SceneKind::DoubleTray;
+  scene.nx = 31;
+  scene.ny = 3;
+  scene.spacing = 0.015625;
+  EXPECT_NO_THROW(drapeObstacles(scene));
+  EXPECT_DOUBLE_EQ(doubleTrayRimRadius(scene), 0.02 * 2 * 0.015625);
+}
+
 TEST(Obstacles, DoubleTraySheetRestsOnBothTraysAndHangsIntoTheGapAndOverTheEdges)
 {
   SceneParameters scene;
