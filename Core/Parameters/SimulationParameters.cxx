@@ -6,6 +6,7 @@
 #include "ClothGrid.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -25,11 +26,16 @@ std::string describe(double value)
 
 void requirePositive(const char* name, double value, bool zeroAllowed)
 {
-  const bool ok = std::isfinite(value) && (zeroAllowed ? value >= 0.0 : value > 0.0);
+  // A subnormal number is > 0 but no quantity: halved or squared it is 0 (a
+  // Cusick support disc of 4.9e-324 m had radius 0).
+  const double smallest = std::numeric_limits<double>::min();
+  const bool ok = std::isfinite(value) && (zeroAllowed ? value >= 0.0 : value >= smallest);
   if (!ok)
   {
+    const bool subnormal = !zeroAllowed && value > 0.0 && value < smallest;
     throw std::invalid_argument(std::string(name) + " must be a finite number " +
-      (zeroAllowed ? ">= 0" : "> 0") + " (got " + describe(value) + ")");
+      (zeroAllowed ? ">= 0" : "> 0") + " (got " + describe(value) +
+      (subnormal ? ", below the smallest normal double" : "") + ")");
   }
 }
 

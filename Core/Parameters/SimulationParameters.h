@@ -181,8 +181,9 @@ void validate(const ModelParameters& model);
 void validate(const StepControl& control);
 void validate(const ContactParameters& contact);
 
-/// Throws std::invalid_argument unless value is finite and > 0 (or >= 0 when
-/// zeroAllowed); the message is "<name> must be ... (got <value>)".
+/// Throws std::invalid_argument unless value is finite and > 0 and not
+/// subnormal (or >= 0 when zeroAllowed); the message is "<name> must be ...
+/// (got <value>)".
 void requirePositive(const char* name, double value, bool zeroAllowed = false);
 
 /// Throws std::invalid_argument, naming the parameter (and the component,

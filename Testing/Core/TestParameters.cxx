@@ -1,5 +1,6 @@
-// Bad input: every numeric parameter rejects NaN, negative and zero (where zero is
-// meaningless) with a message naming it; degenerate grids are refused.
+// Bad input: every numeric parameter rejects NaN, negative, and zero and subnormal
+// values (where zero is meaningless) with a message naming it; degenerate grids
+// are refused.
 #include "Simulation.h"
 
 #include <gtest/gtest.h>
@@ -64,6 +65,7 @@ TEST(Parameters, EveryNumericPropertyRejectsBadValues)
     { "CFL", [](auto&, auto&, auto& c, double v) { c.cfl = v; }, false },
     { "MinTimeStep", [](auto&, auto&, auto& c, double v) { c.minStep = v; }, false },
     { "MaxTimeStep", [](auto&, auto&, auto& c, double v) { c.maxStep = v; }, false },
+    { "CusickSupportDiameter", [](auto& s, auto&, auto&, double v) { s.cusickSupportDiameter = v; }, false },
   };
   for (const Case& c : cases)
   {
@@ -72,6 +74,7 @@ TEST(Parameters, EveryNumericPropertyRejectsBadValues)
     if (!c.zeroAllowed)
     {
       expectRejected(c, 0.0);
+      expectRejected(c, 4.9e-324); // > 0, but halved or squared it is 0
     }
   }
 }
