@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -68,11 +69,16 @@ double quantityInSI(const std::string& where, const std::string& key, const std:
     }
     throw std::invalid_argument(where + "unit '" + unit + "' is not a unit of " + key + " (use " + accepted + ")");
   }
-  // Finite in SI too: 1e308 gf/cm/deg is finite as written and infinite in N/m/rad.
   const double si = amount * factor->second;
+  // Finite in SI too: 1e308 gf/cm/deg is finite as written and infinite in N/m/rad.
   if (!std::isfinite(amount) || amount < 0.0 || !std::isfinite(si))
   {
     throw std::invalid_argument(where + key + " must be a finite number >= 0, got '" + value + "'");
+  }
+  // Nor subnormal (1e-321 mg/cm^2): the model refuses what halving or squaring makes 0.
+  if (si > 0.0 && si < std::numeric_limits<double>::min())
+  {
+    throw std::invalid_argument(where + key + " = '" + value + "' is below the smallest normal double in SI units");
   }
   return si;
 }

@@ -124,7 +124,7 @@ TEST(Material, UnitsConvertAndApplyToTheModel)
   EXPECT_EQ(model.c0, c0); // not in the file: kept
 }
 
-TEST(Material, NumbersNearTheLargestDoubleAreRefusedOrKeptFinite)
+TEST(Material, NumbersAtTheEdgesOfADoubleAreRefusedOrKeptFinite)
 {
   // 1e308 gf/cm/deg is a finite number that is infinite in N/m/rad.
   std::string overflowing = goodFile;
@@ -140,6 +140,11 @@ TEST(Material, NumbersNearTheLargestDoubleAreRefusedOrKeptFinite)
     EXPECT_NE(std::string(e.what()).find("overflow.kes:6: G_warp must be a finite number"), std::string::npos)
       << e.what();
   }
+  // 1e-321 mg/cm^2 is positive, and subnormal in kg/m^2.
+  std::string tiny = goodFile;
+  tiny.replace(tiny.find("W = 20 "), 7, "W = 1e-321 ");
+  std::istringstream tinyIn(tiny);
+  EXPECT_THROW(parseMaterial(tinyIn, "tiny.kes"), std::invalid_argument);
   // Two shear rigidities near the largest double have a finite mean.
   Material huge;
   huge.arealDensity = 0.1;
