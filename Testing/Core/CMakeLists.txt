@@ -7,6 +7,7 @@ add_executable(ClothCoreTests
   TestBendingForce.cxx
   TestBendingHysteresis.cxx
   TestCantilever.cxx
+  TestCheckpoint.cxx
   TestClothGrid.cxx
   TestDrape.cxx
   TestFabricTable.cxx
@@ -22,6 +23,7 @@ add_executable(ClothCoreTests
   TestParameters.cxx
   TestSelfCollision.cxx
   TestShearForce.cxx
+  TestSoak.cxx
   TestShearHysteresis.cxx
   TestStretchForce.cxx
   TestTwistForce.cxx
