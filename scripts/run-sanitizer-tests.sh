@@ -15,11 +15,12 @@ cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_C
   -DCLOTH_CORE_ONLY=ON -DCLOTH_SANITIZE=ON
 cmake --build "$build_dir" --parallel "$(nproc)"
 
-# Left out: the long physics runs, 19 of the 140 Core tests, each 17 s or more
-# under the sanitizers (1175 s of CPU together, measured on 2 cores shared
-# with another build; the 121 kept exercise every Core source file). What they
-# add over the kept tests is simulated time, not code: the same steps over
-# seconds of simulated drape. The main stage runs all of them, in Release.
+# Left out: the long physics runs, 20 of the 151 Core tests, each 17 s or more
+# under the sanitizers (the first 19 took 1175 s of CPU together, measured on
+# 2 cores shared with another build; the soak run is 10 s in Release). The 131
+# kept exercise every Core source file. What the runs left out add over them
+# is simulated time, not code: the same steps over seconds of simulated drape.
+# The main stage runs all of them, in Release.
 slow=(
   'Core\.ImplicitEulerNewton\.HangingCottonMatchesAFineReferenceWithin5mm'  # 357 s
   'Core\.Drape\.CusickTest(CottonDrapesLessThanWoolWithNodes|ReadsTheDrapeOnceItHasStoppedMoving)'  # 189 s, 41 s
