@@ -15,9 +15,9 @@ cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_C
   -DCLOTH_CORE_ONLY=ON -DCLOTH_SANITIZE=ON
 cmake --build "$build_dir" --parallel "$(nproc)"
 
-# Left out: the long physics runs, 20 of the 151 Core tests, each 17 s or more
+# Left out: the long physics runs, 23 of the 160 Core tests, each 17 s or more
 # under the sanitizers (the first 19 took 1175 s of CPU together, measured on
-# 2 cores shared with another build; the soak run is 10 s in Release). The 131
+# 2 cores shared with another build; the soak run and the explicit thin folds are 6-10 s in Release). The 137
 # kept exercise every Core source file. What the runs left out add over them
 # is simulated time, not code: the same steps over seconds of simulated drape.
 # The main stage runs all of them, in Release.
@@ -31,6 +31,9 @@ slow=(
   'Core\.Integrators\.(SemiImplicitRunsStiffCottonWithSteps20TimesTheExplicitLimit|EnergyWithoutDissipationOver10000Steps)'  # 35 s, 24 s
   'Core\.WaveScene\.ReturnsFlatWithoutHysteresisAndStaysDeformedWithIt'  # 21 s
   'Core\.Soak\.SphereDrapeStaysBoundedForManySteps'  # 10^4 Newton steps: 10 s in Release
+  # The thin fold with the explicit methods (6-10 s each in Release); the
+  # semi-implicit and Newton folds and the explicit retry test are kept.
+  'ThinFold\..*/(ExplicitEuler|Leapfrog|RK4)'
 )
 exclude=$(IFS='|'; echo "${slow[*]}")
 

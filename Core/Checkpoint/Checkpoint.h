@@ -25,7 +25,7 @@
 namespace cloth
 {
 
-constexpr std::uint32_t CheckpointFormatVersion = 1;
+constexpr std::uint32_t CheckpointFormatVersion = 2;
 
 /// The parameters that shape a run, as the front end names them ("Resolution"
 /// = "65 65"): a checkpoint resumes only into a run configured the same.

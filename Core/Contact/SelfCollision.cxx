@@ -1,7 +1,8 @@
-// Self-collision: the repulsion R of eq. 6 between non-neighbouring particles,
-// found through the spatial hash, gathered per particle (threads never write
-// the same particle; the result does not depend on the thread count), and the
-// friction impulses between the touching layers.
+// Self-collision: the repulsion R of eq. 6 between the cloth's non-neighbouring
+// primitives, found through the box hash, the closest points in parallel and
+// the forces shared out to the vertices in the pairs' order (the result does
+// not depend on the thread count), and the friction impulses between the
+// touching layers.
 #include "SelfCollision.h"
 
 #include "Parallel.h"
@@ -54,31 +55,7 @@ double repulsionStiffness(double r, double h, double c0)
 
 namespace
 {
-/// The pairs of p within `reach`: visit(q, r, unit from q to p) for each.
-template <class Visit>
-void forEachPair(const ClothState& s, const SelfContacts& c, std::size_t p, double reach, Visit&& visit)
-{
-  if (!s.isPresent(p))
-  {
-    return;
-  }
-  const Vec3 pos{ s.x[p], s.y[p], s.z[p] };
-  c.hash.forEachNear(pos, [&](std::size_t q) {
-    if (q == p || !s.isPresent(q) || gridNeighbours(s.grid, p, q))
-    {
-      return;
-    }
-    const Vec3 d{ pos.x - s.x[q], pos.y - s.y[q], pos.z - s.z[q] };
-    const double r2 = dot(d, d);
-    if (r2 < reach * reach && r2 > 0.0)
-    {
-      const double r = std::sqrt(r2);
-      visit(q, r, (1.0 / r) * d);
-    }
-  });
-}
-/// Per chunk of particles, folded in chunk order: the sums do not depend on
-/// the thread count.
+/// What the pairs of a chunk of candidates add; chunks are folded in order.
 struct Repulsion
 {
   double energy = 0.0, omegaSquaredMax = 0.0, closest = std::numeric_limits<double>::infinity();
@@ -88,91 +65,93 @@ struct Repulsion
 struct RepulsionPass
 {
   const ClothState& s;
+  const SelfCollisionSearch& search;
   double h;              // thickness, m
   double c0;             // J
-  double reach;          // m
+  double reach;          // m: the pairs the stiffness bound looks at
   double predictionStep; // s
 };
 
-/// The repulsion on the particles [first, last) from their close
-/// non-neighbours: each one's force into f, its stiffness block and its count
-/// of touching partners into c.
-Repulsion repelChunk(const RepulsionPass& pass, SelfContacts& c, std::vector<double>& fx, std::vector<double>& fy,
-  std::vector<double>& fz, long long first, long long last)
+/// sum over the pair's free vertices of weight^2 / mass (1/kg): the pair's
+/// inverse mass along its normal.
+double inverseMassAlong(const ClothState& s, const PrimitivePair& pair)
+{
+  double sum = 0.0;
+  for (int k = 0; k < 4; ++k)
+  {
+    const std::uint32_t v = pair.vertex[k];
+    sum += s.pinned[v] ? 0.0 : pair.weight[k] * pair.weight[k] / s.mass[v];
+  }
+  return sum;
+}
+
+/// The relative velocity of the pair's closest points (first minus second), m/s.
+Vec3 relativeVelocity(const ClothState& s, const PrimitivePair& pair)
+{
+  Vec3 v{};
+  for (int k = 0; k < 4; ++k)
+  {
+    const std::uint32_t p = pair.vertex[k];
+    v += pair.weight[k] * Vec3{ s.vx[p], s.vy[p], s.vz[p] };
+  }
+  return v;
+}
+
+/// The candidates [first, last): the touching pairs into `touching`.
+Repulsion repelChunk(const RepulsionPass& pass, long long first, long long last, std::vector<TouchingPair>& touching)
 {
   const ClothState& s = pass.s;
-  const double h = pass.h, c0 = pass.c0, predictionStep = pass.predictionStep;
   Repulsion chunk;
-  double& energy = chunk.energy;
-  double& omegaSquaredMax = chunk.omegaSquaredMax;
-  double& closest = chunk.closest;
-  for (std::size_t p = static_cast<std::size_t>(first); p < static_cast<std::size_t>(last); ++p)
+  touching.clear();
+  for (long long k = first; k < last; ++k)
   {
-    const Vec3 vp{ s.vx[p], s.vy[p], s.vz[p] };
-    Vec3 force{};
-    std::array<double, 6> block{};
-    double omegaSquared = 0.0;
-    std::uint32_t touching = 0;
-    forEachPair(s, c, p, pass.reach, [&](std::size_t q, double r, const Vec3& unit) {
-      // The distance the pair could close to within the prediction step.
-      const double closing = std::max(0.0, -dot(vp - Vec3{ s.vx[q], s.vy[q], s.vz[q] }, unit));
-      const double predicted = std::max(0.5 * r, r - closing * predictionStep);
-      omegaSquared += repulsionStiffness(predicted, h, c0) *
-        (1.0 / s.mass[p] + 1.0 / std::sqrt(s.mass[p] * s.mass[q]));
-      if (r < h)
-      {
-        force += repulsionForce(r, h, c0) * unit;
-        const double k2 = repulsionStiffness(r, h, c0);
-        block[0] += k2 * unit.x * unit.x;
-        block[1] += k2 * unit.y * unit.y;
-        block[2] += k2 * unit.z * unit.z;
-        block[3] += k2 * unit.x * unit.y;
-        block[4] += k2 * unit.x * unit.z;
-        block[5] += k2 * unit.y * unit.z;
-        energy += 0.5 * repulsionEnergy(r, h, c0); // half: the partner counts the other half
-        closest = std::min(closest, r);
-        ++touching;
-      }
-    });
-    fx[p] += force.x;
-    fy[p] += force.y;
-    fz[p] += force.z;
-    c.stiffness[p] = block;
-    c.count[p] = touching;
-    if (!s.pinned[p])
+    const PrimitivePair pair = pass.search.closest(static_cast<std::size_t>(k), s.x.data(), s.y.data(), s.z.data());
+    if (!(pair.distance < pass.reach))
     {
-      omegaSquaredMax = std::max(omegaSquaredMax, omegaSquared);
+      continue;
+    }
+    // The distance the pair could close to within the prediction step.
+    const double closing = std::max(0.0, -dot(relativeVelocity(s, pair), pair.normal));
+    const double predicted = std::max(0.5 * pair.distance, pair.distance - closing * pass.predictionStep);
+    chunk.omegaSquaredMax = std::max(
+      chunk.omegaSquaredMax, repulsionStiffness(predicted, pass.h, pass.c0) * inverseMassAlong(s, pair));
+    if (pair.distance < pass.h)
+    {
+      touching.push_back({ pair, repulsionForce(pair.distance, pass.h, pass.c0) });
+      chunk.energy += repulsionEnergy(pair.distance, pass.h, pass.c0);
+      chunk.closest = std::min(chunk.closest, pair.distance);
     }
   }
   return chunk;
 }
 
-/// The touching pairs as lists per particle (c.start, c.partner, c.force),
-/// from the counts repelChunk left.
-void listTouchingPairs(const RepulsionPass& pass, SelfContacts& c)
+/// The pairs' forces, stiffness blocks and counts onto their vertices, in the
+/// pairs' order.
+void shareOut(const RepulsionPass& pass, SelfContacts& c, std::vector<double>& fx,
+  std::vector<double>& fy, std::vector<double>& fz)
 {
-  const std::size_t n = pass.s.size();
-  for (std::size_t p = 0; p < n; ++p)
+  for (const TouchingPair& t : c.touching)
   {
-    c.start[p + 1] = c.start[p] + c.count[p];
-  }
-  c.partner.resize(c.start[n]);
-  c.force.resize(c.start[n]);
-  c.pairs = static_cast<int>(c.start[n] / 2);
-  if (c.start[n] > 0)
-  {
-    parallelFor(0, static_cast<long long>(n), [&](long long k) {
-      const std::size_t p = static_cast<std::size_t>(k);
-      std::uint32_t e = c.start[p];
-      forEachPair(pass.s, c, p, pass.reach, [&](std::size_t q, double r, const Vec3&) {
-        if (r < pass.h)
-        {
-          c.partner[e] = static_cast<std::uint32_t>(q);
-          c.force[e] = repulsionForce(r, pass.h, pass.c0);
-          ++e;
-        }
-      });
-    }, ParticleGrain);
+    const PrimitivePair& pair = t.at;
+    const Vec3& n = pair.normal;
+    const double k2 = repulsionStiffness(pair.distance, pass.h, pass.c0);
+    for (int k = 0; k < 4; ++k)
+    {
+      const std::uint32_t v = pair.vertex[k];
+      const double w = pair.weight[k];
+      fx[v] += t.force * w * n.x;
+      fy[v] += t.force * w * n.y;
+      fz[v] += t.force * w * n.z;
+      const double kw = k2 * w * w;
+      std::array<double, 6>& block = c.stiffness[v];
+      block[0] += kw * n.x * n.x;
+      block[1] += kw * n.y * n.y;
+      block[2] += kw * n.z * n.z;
+      block[3] += kw * n.x * n.y;
+      block[4] += kw * n.x * n.z;
+      block[5] += kw * n.y * n.z;
+      ++c.count[v];
+    }
   }
 }
 } // namespace
@@ -180,76 +159,92 @@ void listTouchingPairs(const RepulsionPass& pass, SelfContacts& c)
 SelfRepulsion addSelfRepulsion(const ClothState& s, const ModelParameters& model, double predictionStep,
   double speedMax, SelfContacts& c, std::vector<double>& fx, std::vector<double>& fy, std::vector<double>& fz)
 {
-  const RepulsionPass pass{ s, model.contact.thickness, model.c0,
-    model.contact.thickness + 2.0 * speedMax * predictionStep, predictionStep };
+  const double h = model.contact.thickness;
+  // Two particles at speedMax close at most 2 speedMax per second; the look
+  // ahead stops at one thickness, beyond which the pair is for the next step.
+  const double lookAhead = std::min(h, 2.0 * speedMax * predictionStep);
+  const RepulsionPass pass{ s, c.search, h, model.c0, h + lookAhead, predictionStep };
+  c.search.findNear(s, 0.5 * pass.reach);
   const std::size_t n = s.size();
-  c.hash.build(s.x.data(), s.y.data(), s.z.data(), n, pass.reach);
   c.count.assign(n, 0);
   c.stiffness.assign(n, std::array<double, 6>{});
-  c.start.assign(n + 1, 0);
-  auto pairsOf = [&](long long first, long long last) { return repelChunk(pass, c, fx, fy, fz, first, last); };
-  auto fold = [](Repulsion a, const Repulsion& b) {
-    a.energy += b.energy;
-    a.omegaSquaredMax = std::max(a.omegaSquaredMax, b.omegaSquaredMax);
-    a.closest = std::min(a.closest, b.closest);
-    return a;
-  };
-  const Repulsion total = parallelReduce(0, static_cast<long long>(n), ParticleGrain, Repulsion{}, pairsOf, fold);
+  // Per chunk into lists kept from call to call (a 257 x 257 fold has 1.5
+  // million touching pairs: allocating them anew was most of the pass), then
+  // joined in chunk order.
+  const long long candidates = static_cast<long long>(c.search.candidates());
+  const long long chunks = (candidates + ParticleGrain - 1) / ParticleGrain;
+  c.chunkPairs.resize(static_cast<std::size_t>(chunks));
+  std::vector<Repulsion> partial(static_cast<std::size_t>(chunks));
+  parallelFor(0, chunks, [&](long long k) {
+    partial[static_cast<std::size_t>(k)] = repelChunk(pass, k * ParticleGrain,
+      std::min(candidates, (k + 1) * ParticleGrain), c.chunkPairs[static_cast<std::size_t>(k)]);
+  });
+  c.touching.clear();
+  Repulsion total;
+  for (long long k = 0; k < chunks; ++k)
+  {
+    const Repulsion& b = partial[static_cast<std::size_t>(k)];
+    total.energy += b.energy;
+    total.omegaSquaredMax = std::max(total.omegaSquaredMax, b.omegaSquaredMax);
+    total.closest = std::min(total.closest, b.closest);
+    const auto& pairs = c.chunkPairs[static_cast<std::size_t>(k)];
+    c.touching.insert(c.touching.end(), pairs.begin(), pairs.end());
+  }
+  shareOut(pass, c, fx, fy, fz);
+  c.pairs = static_cast<int>(c.touching.size());
   c.closest = total.closest;
-  listTouchingPairs(pass, c);
   return { total.energy, total.omegaSquaredMax };
 }
 
 void applySelfFriction(ClothState& s, const ContactParameters& contact, const SelfContacts& c, double h)
 {
   const std::size_t n = s.size();
-  if (c.pairs == 0 || c.start.size() != n + 1 || (contact.staticFriction <= 0.0 && contact.kineticFriction <= 0.0))
+  if (c.touching.empty() || c.count.size() != n || (contact.staticFriction <= 0.0 && contact.kineticFriction <= 0.0))
   {
     return;
   }
-  const long long count = static_cast<long long>(n);
+  // Every pair at the step's end velocities (Jacobi: the changes are added
+  // after all are known), its change shared between the pairs of its most
+  // shared vertex, so that they cannot overshoot together.
   std::vector<Vec3> dv(n);
-  auto inverseMass = [&](std::size_t p) { return s.pinned[p] ? 0.0 : 1.0 / s.mass[p]; };
-  parallelFor(0, count, [&](long long k) {
-    const std::size_t p = static_cast<std::size_t>(k);
-    if (s.pinned[p])
+  for (const TouchingPair& t : c.touching)
+  {
+    const PrimitivePair& pair = t.at;
+    const double inverseMass = inverseMassAlong(s, pair);
+    if (!(inverseMass > 0.0))
     {
-      return;
+      continue;
     }
+    const Vec3 relative = relativeVelocity(s, pair);
+    const Vec3 vt = relative - dot(relative, pair.normal) * pair.normal;
+    const double slip = norm(vt);
+    // The change of relative velocity the repulsion's impulse h |F| can buy.
+    const double budget = h * t.force * inverseMass;
     Vec3 change{};
-    for (std::uint32_t e = c.start[p]; e < c.start[p + 1]; ++e)
+    if (slip <= contact.staticFriction * budget)
     {
-      const std::size_t q = c.partner[e];
-      const Vec3 d{ s.x[p] - s.x[q], s.y[p] - s.y[q], s.z[p] - s.z[q] };
-      const double r = norm(d);
-      if (!(r > 0.0))
-      {
-        continue;
-      }
-      const Vec3 unit = (1.0 / r) * d;
-      const Vec3 relative{ s.vx[p] - s.vx[q], s.vy[p] - s.vy[q], s.vz[p] - s.vz[q] };
-      const Vec3 vt = relative - dot(relative, unit) * unit;
-      const double slip = norm(vt);
-      const double sum = inverseMass(p) + inverseMass(q);
-      // The velocity change the repulsion's impulse can buy the pair; a
-      // particle in several pairs shares it out (Jacobi), so the pairs cannot
-      // overshoot together.
-      const double share = 1.0 / std::max(c.count[p], c.count[q]);
-      const double budget = h * c.force[e] * sum;
-      Vec3 pairChange{};
-      if (slip <= contact.staticFriction * budget)
-      {
-        pairChange = -1.0 * vt;
-      }
-      else if (slip > 0.0)
-      {
-        pairChange = (-contact.kineticFriction * budget / slip) * vt;
-      }
-      change += (share * inverseMass(p) / sum) * pairChange;
+      change = -1.0 * vt;
     }
-    dv[p] = change;
-  }, ParticleGrain);
-  parallelFor(0, count, [&](long long k) {
+    else if (slip > 0.0)
+    {
+      change = (-contact.kineticFriction * budget / slip) * vt;
+    }
+    std::uint32_t shared = 1;
+    for (std::uint32_t v : pair.vertex)
+    {
+      shared = std::max(shared, c.count[v]);
+    }
+    // The impulse J along -vt with sum(w_k dv_k) = change: dv_k = w_k / m_k J.
+    for (int k = 0; k < 4; ++k)
+    {
+      const std::uint32_t v = pair.vertex[k];
+      if (!s.pinned[v])
+      {
+        dv[v] += (pair.weight[k] / (s.mass[v] * inverseMass * shared)) * change;
+      }
+    }
+  }
+  parallelFor(0, static_cast<long long>(n), [&](long long k) {
     const std::size_t p = static_cast<std::size_t>(k);
     s.vx[p] += dv[p].x;
     s.vy[p] += dv[p].y;

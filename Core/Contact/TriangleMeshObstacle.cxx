@@ -1,6 +1,8 @@
 // Triangle mesh obstacle: validation, pseudonormals, hierarchy and queries.
 #include "TriangleMeshObstacle.h"
 
+#include "ClosestPoints.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -14,59 +16,6 @@ namespace cloth
 namespace
 {
 constexpr int LeafSize = 4;
-
-/// Where on a triangle the closest point lies: a vertex (0..2), an edge
-/// (3 + k, edge from vertex k to k + 1) or the face (6).
-struct ClosestPoint
-{
-  Vec3 point;
-  double weight[3]; // barycentric weights of the vertices
-  int feature;
-};
-
-// Ericson, Real-Time Collision Detection, 5.1.5, with the feature recorded.
-ClosestPoint closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
-{
-  const Vec3 ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
-  if (d1 <= 0.0 && d2 <= 0.0)
-  {
-    return { a, { 1.0, 0.0, 0.0 }, 0 };
-  }
-  const Vec3 bp = p - b;
-  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
-  if (d3 >= 0.0 && d4 <= d3)
-  {
-    return { b, { 0.0, 1.0, 0.0 }, 1 };
-  }
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
-  {
-    const double v = d1 / (d1 - d3);
-    return { a + v * ab, { 1.0 - v, v, 0.0 }, 3 };
-  }
-  const Vec3 cp = p - c;
-  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
-  if (d6 >= 0.0 && d5 <= d6)
-  {
-    return { c, { 0.0, 0.0, 1.0 }, 2 };
-  }
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
-  {
-    const double w = d2 / (d2 - d6);
-    return { a + w * ac, { 1.0 - w, 0.0, w }, 5 };
-  }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
-  {
-    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return { b + w * (c - b), { 0.0, 1.0 - w, w }, 4 };
-  }
-  const double denominator = 1.0 / (va + vb + vc);
-  const double v = vb * denominator, w = vc * denominator;
-  return { a + v * ab + w * ac, { 1.0 - v - w, v, w }, 6 };
-}
 
 Vec3 unitOrZero(const Vec3& v)
 {
@@ -310,7 +259,7 @@ bool TriangleMeshObstacle::nearest(const Vec3& p, double reach, SurfacePoint& ou
 {
   double best = reach;
   int bestTriangle = -1;
-  ClosestPoint bestPoint{};
+  TrianglePoint bestPoint{};
   int stack[64];
   int top = 0;
   stack[top++] = 0;
@@ -332,7 +281,7 @@ bool TriangleMeshObstacle::nearest(const Vec3& p, double reach, SurfacePoint& ou
     for (int k = node.first; k < node.first + node.count; ++k)
     {
       const auto& t = Triangles[Order[k]];
-      const ClosestPoint c = closestPointOnTriangle(p, Vertices[t[0]], Vertices[t[1]], Vertices[t[2]]);
+      const TrianglePoint c = closestPointOnTriangle(p, Vertices[t[0]], Vertices[t[1]], Vertices[t[2]]);
       const double d = norm(p - c.point);
       if (d <= best)
       {

@@ -660,7 +660,8 @@ void selfCollision(const Assembly& c, ForceField& out, ForceSummary& summary)
   else
   {
     out.self.pairs = 0;
-    out.self.start.clear();
+    out.self.touching.clear();
+    out.self.count.clear();
     out.self.stiffness.clear();
   }
 }

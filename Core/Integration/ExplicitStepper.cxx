@@ -2,12 +2,29 @@
 #include "ExplicitStepper.h"
 
 #include "AdaptiveTimeStep.h"
+#include "LayerCrossing.h"
 
 #include <algorithm>
 #include <sstream>
 
 namespace cloth
 {
+
+namespace
+{
+/// The positions and velocities of `from` into `to` (a ClothState or the
+/// step's saved start).
+template <class To, class From>
+void copyMotion(To& to, const From& from)
+{
+  to.x = from.x;
+  to.y = from.y;
+  to.z = from.z;
+  to.vx = from.vx;
+  to.vy = from.vy;
+  to.vz = from.vz;
+}
+} // namespace
 
 StepResult ExplicitStepper::advance(StepContext& c, double target)
 {
@@ -26,11 +43,47 @@ StepResult ExplicitStepper::advance(StepContext& c, double target)
     throw SimulationError(msg.str());
   }
   const double remaining = target - s.time;
-  const double h = landingTimeStep(stable, remaining, c.control);
+  double h = landingTimeStep(stable, remaining, c.control);
+  if (c.model.contact.selfCollision)
+  {
+    h = moveKeepingLayersApart(c, h);
+  }
+  else
+  {
+    move(c, h);
+  }
   const double next = std::min(c.control.maxStep, c.control.maxGrowth * h);
-  move(c, h);
   s.time = (h >= remaining) ? target : s.time + h;
   return { h, next, false };
+}
+
+double ExplicitStepper::moveKeepingLayersApart(StepContext& c, double h)
+{
+  ClothState& s = c.state;
+  copyMotion(Start, s);
+  for (;;)
+  {
+    move(c, h);
+    const double fraction = checkLayerCrossing(s, Start.x.data(), Start.y.data(), Start.z.data(),
+      c.model.contact.thickness, c.forces.self.search).safeFraction;
+    if (fraction >= 1.0)
+    {
+      return h;
+    }
+    copyMotion(s, Start);
+    ++c.statistics.rejectedSteps;
+    if (h <= c.control.minStep)
+    {
+      std::ostringstream msg;
+      msg << "the explicit " << integratorName(c.control.integrator) << " step fell below MinTimeStep "
+          << c.control.minStep << " s at t = " << s.time
+          << " s: it would close a gap between two layers of the cloth by more than half (" << LayerCrossingAdvice
+          << ")";
+      throw SimulationError(msg.str());
+    }
+    // The motion of a step is about proportional to its length.
+    h = std::max(c.control.minStep, std::max(0.1, 0.8 * fraction) * h);
+  }
 }
 
 } // namespace cloth

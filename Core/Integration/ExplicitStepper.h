@@ -18,6 +18,16 @@ public:
 protected:
   /// Advances x and v by h (s) from the forces at the step's start.
   virtual void move(StepContext& c, double h) = 0;
+
+private:
+  /// move() with self-collision: retried shorter (from the same start) until
+  /// the layers keep apart (LayerCrossing.h); returns the step taken, s.
+  double moveKeepingLayersApart(StepContext& c, double h);
+
+  struct
+  {
+    std::vector<double> x, y, z, vx, vy, vz;
+  } Start; // the step's start, for a retry
 };
 
 } // namespace cloth

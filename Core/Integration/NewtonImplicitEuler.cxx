@@ -265,6 +265,18 @@ NewtonReport newtonImplicitEulerStep(ClothState& s, const ForceField& forces, co
   {
     return restore("Newton's method did not converge within NewtonMaxIterations");
   }
+  if (model.contact.selfCollision)
+  {
+    // The end is a minimum of the potential; only the straight path to it
+    // tells whether the layers stayed on their sides.
+    report.layerSafeFraction =
+      checkLayerCrossing(s, x0.data(), y0.data(), z0.data(), model.contact.thickness, ws.layerSearch, false)
+        .safeFraction;
+    if (report.layerSafeFraction < 1.0)
+    {
+      return restore("the step would close a gap between two layers of the cloth by more than half");
+    }
+  }
   acceptStep(s, ws, x0, y0, z0, h);
   report.converged = true;
   report.energy = energy;
@@ -299,7 +311,7 @@ StepResult NewtonStepper::advance(StepContext& c, double target)
     ++c.statistics.rejectedSteps;
     c.statistics.iterations += report.linearIterations; // the work of a retried step counts too
     c.statistics.newtonIterations += report.iterations;
-    proposal = 0.5 * h;
+    proposal = std::min(0.5, std::max(0.1, 0.8 * report.layerSafeFraction)) * h;
     if (proposal < c.control.minStep)
     {
       std::ostringstream msg;

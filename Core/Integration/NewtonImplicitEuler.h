@@ -24,6 +24,7 @@
 #include "ClothState.h"
 #include "ForceAssembly.h"
 #include "IncrementalPotential.h"
+#include "LayerCrossing.h"
 #include "Multigrid.h"
 #include "SimulationParameters.h"
 #include "Stepper.h"
@@ -49,6 +50,7 @@ struct NewtonWorkspace
   // The obstacles' normal force on each particle at the end of the last
   // accepted step (N): the next step's friction (IncrementalPotential.h).
   std::vector<double> contactForce;
+  SelfCollisionSearch layerSearch; // the crossing check's (LayerCrossing.h)
 };
 
 struct NewtonReport
@@ -60,6 +62,9 @@ struct NewtonReport
   double correction = 0.0;    // the last update's largest particle move, m
   double energy = 0.0;        // E at the end, J
   const char* failure = "";   // why it did not converge
+  // Below 1: the converged step would carry the cloth's layers through each
+  // other; a step moving it this fraction as far would not (LayerCrossing.h).
+  double layerSafeFraction = 1.0;
 };
 
 /// One step of h (s) from `state`, whose forces at the current positions are

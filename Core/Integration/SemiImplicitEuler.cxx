@@ -2,6 +2,7 @@
 #include "SemiImplicitEuler.h"
 
 #include "AdaptiveTimeStep.h"
+#include "LayerCrossing.h"
 #include "Parallel.h"
 
 #include <algorithm>
@@ -208,11 +209,16 @@ StepResult SemiImplicitStepper::advance(StepContext& c, double target)
     const double h = landingTimeStep(proposal, remaining, c.control);
     const SolveReport solve = solveVelocityChange(s, c.forces, h, c.control, Implicit);
     double strainChange = 0.0;
+    double layerFraction = 1.0;
     if (solve.converged)
     {
       applyVelocityChange(s, Implicit.dv, h);
       strainChange = strainChangeAfterContacts(c, h, Implicit);
-      if (strainChange <= c.control.maxStrainChange)
+      layerFraction = c.model.contact.selfCollision
+        ? checkLayerCrossing(s, x0.data(), y0.data(), z0.data(), c.model.contact.thickness, c.forces.self.search)
+            .safeFraction
+        : 1.0;
+      if (strainChange <= c.control.maxStrainChange && layerFraction >= 1.0)
       {
         c.statistics.last = solve;
         Implicit.lastDv = Implicit.dv;
@@ -235,8 +241,11 @@ StepResult SemiImplicitStepper::advance(StepContext& c, double target)
     }
     ++c.statistics.rejectedSteps;
     // Shorter: a quarter on a failed solve, in proportion to the strain bound
-    // (with a margin) otherwise.
-    const double shorter = solve.converged ? std::max(0.1, 0.8 * c.control.maxStrainChange / strainChange) : 0.25;
+    // or to the layers' safe fraction (with a margin) otherwise.
+    const double strainShorter =
+      strainChange > c.control.maxStrainChange ? 0.8 * c.control.maxStrainChange / strainChange : 1.0;
+    const double layerShorter = layerFraction < 1.0 ? 0.8 * layerFraction : 1.0;
+    const double shorter = solve.converged ? std::max(0.1, std::min(strainShorter, layerShorter)) : 0.25;
     proposal = shorter * h;
     if (proposal < c.control.minStep || h <= c.control.minStep)
     {
@@ -248,6 +257,11 @@ StepResult SemiImplicitStepper::advance(StepContext& c, double target)
         msg << "the " << linearSolverName(c.control.solver) << " solve did not converge (relative residual "
             << solve.residual << " after " << solve.iterations << " iterations, SolverTolerance "
             << c.control.solverTolerance << "). Raise SolverMaxIterations or SolverTolerance";
+      }
+      else if (layerFraction < 1.0)
+      {
+        msg << "a step of " << h << " s would close a gap between two layers of the cloth by more than half ("
+            << LayerCrossingAdvice << ")";
       }
       else
       {

@@ -34,6 +34,23 @@ void requireResolvableGravity(const ModelParameters& model, const StepControl& c
     throw std::invalid_argument(msg.str());
   }
 }
+
+/// The flat cloth's nearest primitives outside the bending stencil are 3
+/// Spacings apart (2 once compressed): a thickness beyond 2 Spacings makes
+/// the sheet repel itself where it lies flat, and puts every pair of a small
+/// grid in contact at once (quadratic work; a 9 x 9 grid of Thickness 700
+/// Spacings took 25 s a step).
+void requireThicknessWithinStencil(const ModelParameters& model, double spacing)
+{
+  if (model.contact.selfCollision && model.contact.thickness > MaxThicknessInSpacings * spacing)
+  {
+    std::ostringstream msg;
+    msg << "Thickness " << model.contact.thickness << " m is more than " << MaxThicknessInSpacings
+        << " x Spacing (" << spacing << " m) with SelfCollision on: the flat cloth would repel itself. Lower "
+        << "Thickness, raise Spacing (a coarser grid) or turn SelfCollision off";
+    throw std::invalid_argument(msg.str());
+  }
+}
 } // namespace
 
 Simulation::Simulation(
@@ -62,6 +79,7 @@ Simulation::Simulation(ClothState initial, const ModelParameters& model, const S
   validate(control);
   validateGrid(State.grid);
   requireResolvableGravity(model, control, State.grid.spacing);
+  requireThicknessWithinStencil(model, State.grid.spacing);
   const std::size_t n = State.grid.size();
   if (State.x.size() != n || State.y.size() != n || State.z.size() != n || State.vx.size() != n ||
     State.vy.size() != n || State.vz.size() != n || State.mass.size() != n || State.pinned.size() != n ||

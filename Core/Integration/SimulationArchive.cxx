@@ -62,7 +62,7 @@ void stateFields(Visit&& visit, State& s)
 /// The forces at the current state and what the next step reads of the
 /// assembly's workspace (the segments' and centres' terms: the semi-implicit
 /// Jacobian; the self-collision pairs: the friction and the Jacobian). The
-/// spatial hash is rebuilt by every evaluation and is not kept.
+/// search's boxes and hash are rebuilt by every evaluation and are not kept.
 template <class Visit, class Forces>
 void forceFields(Visit&& visit, Forces& f)
 {
@@ -78,9 +78,7 @@ void forceFields(Visit&& visit, Forces& f)
   visit.array("forces.inverseMass", f.inverseMass);
   visit.array("forces.rootInverseMass", f.rootInverseMass);
   visit.array("forces.centreTerms", f.centreTerms);
-  visit.array("self.start", f.self.start);
-  visit.array("self.partner", f.self.partner);
-  visit.array("self.force", f.self.force);
+  visit.array("self.touching", f.self.touching);
   visit.array("self.stiffness", f.self.stiffness);
   visit.array("self.count", f.self.count);
   visit.value("self.pairs", f.self.pairs);
@@ -127,6 +125,16 @@ void checkRestored(const ClothState& restored, const ClothGrid& built, const For
     !std::isfinite(restored.time) || restored.time < 0.0)
   {
     throw ArchiveError("the checkpoint's state does not fit its grid (corrupt file)");
+  }
+  for (const TouchingPair& t : forces.self.touching)
+  {
+    for (std::uint32_t v : t.at.vertex)
+    {
+      if (v >= n || forces.self.count.size() != n)
+      {
+        throw ArchiveError("the checkpoint's self-collision pairs name particles its grid lacks (corrupt file)");
+      }
+    }
   }
 }
 } // namespace

@@ -38,7 +38,7 @@ struct SolverStatistics
   // iterations are those of all its Newton iterations, its residual the last's.
   SolveReport last;
   long long iterations = 0;    // CG iterations or Gauss-Seidel sweeps, all steps
-  long long rejectedSteps = 0; // steps retried shorter (no convergence, strain change)
+  long long rejectedSteps = 0; // steps retried shorter (no convergence, strain change, a layer crossed)
   int lastNewtonIterations = 0;     // Newton iterations of the last accepted step
   long long newtonIterations = 0;   // all steps
 };

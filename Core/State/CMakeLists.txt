@@ -3,5 +3,4 @@ cloth_core_part(State
   SOURCES
     ClothGrid.cxx
     ClothState.cxx
-    SpatialHash.cxx
   DEPENDS ClothCommon)
