@@ -61,6 +61,10 @@ void SelfCollisionPass(benchmark::State& state)
   const ClothState s = foldedSheet(n, 0.6 * model.contact.thickness);
   SelfContacts contacts;
   std::vector<double> fx(s.size()), fy(s.size()), fz(s.size());
+  // Once untimed: a simulation keeps the workspace from step to step, and
+  // the first pass's allocations (150 MB of pair lists at 257 x 257) are not
+  // what each step costs.
+  addSelfRepulsion(s, model, 0.0, 0.0, contacts, fx, fy, fz);
   for (auto _ : state)
   {
     const SelfRepulsion r = addSelfRepulsion(s, model, 0.0, 0.0, contacts, fx, fy, fz);
@@ -83,7 +87,8 @@ void LayerCrossingPass(benchmark::State& state)
     end.z[p] -= end.z[p] > 0.0 ? 0.1 * thickness : 0.0;
   }
   SelfCollisionSearch search;
-  LayerCrossingCheck check;
+  LayerCrossingCheck check =
+    checkLayerCrossing(end, start.x.data(), start.y.data(), start.z.data(), thickness, search); // warm, as above
   for (auto _ : state)
   {
     check = checkLayerCrossing(end, start.x.data(), start.y.data(), start.z.data(), thickness, search);
