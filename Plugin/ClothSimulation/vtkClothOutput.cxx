@@ -1,6 +1,7 @@
 // vtkClothSimulation's outputs from ClothCore's structure-of-arrays results,
 // built one group of arrays at a time, in the order the output has always
-// listed them (the order of the arrays in a written .vtp).
+// listed them (the order of the arrays in a written .vtp), and the piece of
+// the cloth a rank of a parallel pipeline outputs.
 #include "vtkClothOutput.h"
 
 #include "CantileverInstrument.h"
@@ -15,6 +16,9 @@
 #include "vtkClothSimulation.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -218,6 +222,10 @@ double smallestFreeDistance(const ClothState& s, const std::vector<double>& dist
 void fillClothOutput(const ClothState& s, const ForceField& f, const ForceSummary& summary,
   const ModelParameters& model, int scene, vtkPolyData* output)
 {
+  // From empty: with obstacles the source fills the same output object in
+  // several passes (CONTINUE_EXECUTING), and what one pass added that the next
+  // does not replace (a piece's ghost arrays) must not stay behind.
+  output->Initialize();
   addQuadMesh(s, output);
   addParticleArrays(s, f, output->GetPointData());
   vtkFieldData* fd = output->GetFieldData();
@@ -316,6 +324,94 @@ void addLoopFitReport(const KesLoopFit& fit, vtkFieldData* fd)
 {
   addScalar(fd, fields::LoopFitRmsError, fit.rmsError);
   addScalar(fd, fields::LoopFitMaxError, fit.maxError);
+}
+
+void cellRowBand(int piece, int pieces, int ny, int& first, int& last)
+{
+  const long long rows = std::max(ny - 1, 0);
+  first = static_cast<int>(rows * piece / pieces);
+  last = static_cast<int>(rows * (piece + 1) / pieces);
+}
+
+void keepGridPiece(vtkPolyData* output, int nx, int ny, const OutputPiece& request)
+{
+  if (request.pieces <= 1 || !output->GetPoints())
+  {
+    return;
+  }
+  int first = 0;
+  int last = 0;
+  cellRowBand(request.piece, request.pieces, ny, first, last);
+  const bool empty = first >= last;
+  const int ghosts = std::max(request.ghostLevels, 0);
+  // The rows of cells output (the band and its ghosts), and the rows of
+  // points they touch; an empty band outputs no ghosts either.
+  const int cellLo = empty ? 0 : std::max(first - ghosts, 0);
+  const int cellHi = empty ? 0 : std::min(last + ghosts, ny - 1);
+  const int rowLo = cellLo;
+  const int rowHi = empty ? 0 : cellHi + 1;
+  // The rows of points this piece owns: the last band also owns the top row,
+  // which starts no row of cells.
+  const int ownLo = first;
+  const int ownHi = last == ny - 1 ? ny : last;
+
+  vtkNew<vtkPolyData> piece;
+  piece->GetFieldData()->ShallowCopy(output->GetFieldData());
+  const vtkIdType firstPoint = static_cast<vtkIdType>(rowLo) * nx;
+  const vtkIdType pointCount = static_cast<vtkIdType>(rowHi - rowLo) * nx;
+  vtkNew<vtkPoints> points;
+  points->SetDataType(output->GetPoints()->GetDataType());
+  points->InsertPoints(0, pointCount, firstPoint, output->GetPoints());
+  piece->SetPoints(points);
+  // Every array, even on an empty piece (with no tuples), so that appending
+  // the pieces (vtkAppendPolyData keeps the arrays all inputs have) keeps them.
+  vtkPointData* pd = piece->GetPointData();
+  pd->CopyAllocate(output->GetPointData(), pointCount);
+  if (pointCount > 0)
+  {
+    pd->CopyData(output->GetPointData(), 0, pointCount, firstPoint);
+  }
+
+  vtkNew<vtkCellArray> polys;
+  vtkCellData* cd = piece->GetCellData();
+  cd->CopyAllocate(output->GetCellData());
+  std::vector<unsigned char> cellGhosts;
+  auto cells = vtk::TakeSmartPointer(output->GetPolys()->NewIterator());
+  std::vector<vtkIdType> local;
+  vtkIdType cellId = 0; // the cloth has polygons only: their index is the cell id
+  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell(), ++cellId)
+  {
+    vtkIdType count = 0;
+    const vtkIdType* ids = nullptr;
+    cells->GetCurrentCell(count, ids);
+    // A grid cell starts at its lowest-numbered corner, on its lower row.
+    const int row = static_cast<int>(*std::min_element(ids, ids + count) / nx);
+    if (row < cellLo || row >= cellHi)
+    {
+      continue;
+    }
+    local.assign(ids, ids + count);
+    for (vtkIdType& id : local)
+    {
+      id -= firstPoint;
+    }
+    cd->CopyData(output->GetCellData(), cellId, polys->InsertNextCell(count, local.data()));
+    cellGhosts.push_back(row < first || row >= last ? vtkDataSetAttributes::DUPLICATECELL : 0);
+  }
+  piece->SetPolys(polys);
+
+  vtkUnsignedCharArray* pointGhost = piece->AllocatePointGhostArray();
+  for (int row = rowLo; row < rowHi; ++row)
+  {
+    const unsigned char flag = row < ownLo || row >= ownHi ? vtkDataSetAttributes::DUPLICATEPOINT : 0;
+    for (int j = 0; j < nx; ++j)
+    {
+      pointGhost->SetValue(static_cast<vtkIdType>(row - rowLo) * nx + j, flag);
+    }
+  }
+  vtkUnsignedCharArray* cellGhost = piece->AllocateCellGhostArray();
+  std::copy(cellGhosts.begin(), cellGhosts.end(), cellGhost->GetPointer(0));
+  output->ShallowCopy(piece);
 }
 
 } // namespace cloth

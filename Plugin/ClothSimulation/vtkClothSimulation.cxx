@@ -2,7 +2,9 @@
 // properties into ClothCore parameters, keeps the simulation between requests
 // (advancing forward, rebuilding on a step back in time or a property change), and
 // converts the state into a vtkPolyData (vtkClothOutput), following the Obstacles
-// input in time (vtkClothObstacleTracker).
+// input in time (vtkClothObstacleTracker). In a parallel pipeline every rank
+// runs the whole simulation and outputs its piece of the cloth (README,
+// "Parallel runs").
 #include "vtkClothSimulation.h"
 
 #include "Checkpoint.h"
@@ -167,6 +169,9 @@ int vtkClothSimulation::RequestInformation(
     vtkInformation* outInfo = outputVector->GetInformationObject(port);
     outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), static_cast<int>(times.size()));
     outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+    // Pieces of the cloth (keepGridPiece), so that the ranks of a parallel
+    // pipeline output it once between them instead of once each.
+    outInfo->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
   }
   // Run again only when something upstream or here was modified (not on a new
   // time): an edited obstacle restarts the simulation like a property does.
@@ -220,6 +225,28 @@ double requestedTime(vtkInformationVector* outputVector)
   }
   return 0.0;
 }
+
+/// The piece asked of output port `port`; when that port was not asked, the
+/// piece asked of any port (each rank asks all ports for the same piece); the
+/// whole output when none was.
+cloth::OutputPiece requestedPiece(vtkInformationVector* outputVector, int port)
+{
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  vtkInformation* info = outputVector->GetInformationObject(port);
+  for (int other = 0; !info->Has(SDDP::UPDATE_NUMBER_OF_PIECES()) && other < outputVector->GetNumberOfInformationObjects();
+       ++other)
+  {
+    info = outputVector->GetInformationObject(other);
+  }
+  cloth::OutputPiece piece;
+  if (info->Has(SDDP::UPDATE_NUMBER_OF_PIECES()))
+  {
+    piece.pieces = std::max(info->Get(SDDP::UPDATE_NUMBER_OF_PIECES()), 1);
+    piece.piece = std::min(std::max(info->Get(SDDP::UPDATE_PIECE_NUMBER()), 0), piece.pieces - 1);
+    piece.ghostLevels = std::max(info->Get(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS()), 0);
+  }
+  return piece;
+}
 } // namespace
 
 bool vtkClothSimulation::NeedsRebuild(double time)
@@ -232,10 +259,20 @@ bool vtkClothSimulation::NeedsRebuild(double time)
 int vtkClothSimulation::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // Every rank simulates the whole cloth, so each needs the whole of every
+  // obstacle: the piece asked of this source is not passed upstream (a
+  // Sphere source would give each rank a part of the sphere to collide with).
+  const int connections = inputVector[0]->GetNumberOfInformationObjects();
+  for (int c = 0; c < connections; ++c)
+  {
+    vtkInformation* inInfo = inputVector[0]->GetInformationObject(c);
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  }
   // With obstacles the simulation walks through the output times one by one
   // (CONTINUE_EXECUTING, see RequestData), asking for the obstacles at each, so
   // that a moving obstacle is followed whatever time the animation jumps to.
-  const int connections = inputVector[0]->GetNumberOfInformationObjects();
   double time = requestedTime(outputVector);
   if (!std::isfinite(time) || connections == 0 || !(this->OutputInterval > 0.0))
   {
@@ -274,9 +311,6 @@ int vtkClothSimulation::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
-  vtkPolyData* output = vtkPolyData::GetData(outputVector->GetInformationObject(0));
-  vtkTable* loop = vtkTable::GetData(outputVector->GetInformationObject(1));
-  vtkPolyData* obstacles = vtkPolyData::GetData(outputVector->GetInformationObject(2));
   if (!this->CheckTimeProperties())
   {
     return 0;
@@ -296,7 +330,7 @@ int vtkClothSimulation::RequestData(
                        "quasi-static instruments without checkpoints (clear them, or pick another Scene)");
       return 0;
     }
-    return this->RunKesTest(time, output, loop, obstacles) ? 1 : 0;
+    return this->RunKesTest(time, outputVector) ? 1 : 0;
   }
 
   // With obstacles this pass goes only as far as the time the input was
@@ -310,15 +344,16 @@ int vtkClothSimulation::RequestData(
     return 0;
   }
   const cloth::Simulation& sim = *this->Internals->Simulation;
+  vtkPolyData* output = vtkPolyData::GetData(outputVector->GetInformationObject(0));
   cloth::fillClothOutput(sim.state(), sim.forces(), sim.summary(), sim.model(), this->Scene, output);
   cloth::addContactReport(sim, cloth::sceneParameters(this), output);
   cloth::addIntegratorReport(sim, output->GetFieldData());
-  this->Internals->DrawSceneObstacles(obstacles);
+  this->Internals->DrawSceneObstacles(vtkPolyData::GetData(outputVector->GetInformationObject(2)));
   if (target < time)
   {
     request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
   }
-  this->FinishOutputs(sim.state().time, output, loop, obstacles);
+  this->FinishOutputs(sim.state().time, sim.state().grid, outputVector);
   return 1;
 }
 
@@ -421,19 +456,35 @@ bool vtkClothSimulation::AdvanceWithCheckpoints(double target)
   return this->AdvanceSimulation(target);
 }
 
-void vtkClothSimulation::FinishOutputs(double time, vtkPolyData* output, vtkTable* loop, vtkPolyData* obstacles)
+void vtkClothSimulation::FinishOutputs(double time, const cloth::ClothGrid& grid, vtkInformationVector* outputVector)
 {
+  vtkPolyData* output = vtkPolyData::GetData(outputVector->GetInformationObject(0));
+  vtkTable* loop = vtkTable::GetData(outputVector->GetInformationObject(1));
+  vtkPolyData* obstacles = vtkPolyData::GetData(outputVector->GetInformationObject(2));
   if (this->Internals->LoopFit)
   {
     cloth::addLoopFitReport(*this->Internals->LoopFit, output->GetFieldData());
+  }
+  // The cloth's field data is whole on every piece; the loop and the scene's
+  // obstacles, one of each for the whole cloth, are output by piece 0 only.
+  cloth::keepGridPiece(output, grid.nx, grid.ny, requestedPiece(outputVector, 0));
+  if (requestedPiece(outputVector, 1).piece > 0)
+  {
+    loop->Initialize();
+  }
+  if (requestedPiece(outputVector, 2).piece > 0)
+  {
+    obstacles->Initialize();
   }
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
   loop->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
   obstacles->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
 }
 
-bool vtkClothSimulation::RunKesTest(double time, vtkPolyData* output, vtkTable* loop, vtkPolyData* obstacles)
+bool vtkClothSimulation::RunKesTest(double time, vtkInformationVector* outputVector)
 {
+  vtkPolyData* output = vtkPolyData::GetData(outputVector->GetInformationObject(0));
+  vtkTable* loop = vtkTable::GetData(outputVector->GetInformationObject(1));
   vtkInternals& internals = *this->Internals;
   const double fraction = time / this->Duration;
   const bool stale = !internals.KesTest || this->GetMTime() > internals.BuildTime;
@@ -463,7 +514,7 @@ bool vtkClothSimulation::RunKesTest(double time, vtkPolyData* output, vtkTable* 
   cloth::fillKesOutput(test, output, loop);
   // The specimen has no clock of its own: its time is the point of the cycle.
   vtkDoubleArray::SafeDownCast(output->GetFieldData()->GetArray(cloth::fields::SimulationTime))->SetValue(0, time);
-  this->FinishOutputs(time, output, loop, obstacles); // the instrument's clamps are not drawn
+  this->FinishOutputs(time, test.state().grid, outputVector); // the instrument's clamps are not drawn
   return true;
 }
 

@@ -38,6 +38,17 @@
  * SelfContactPairs. Points outside a cut specimen (the Cusick disc) are in the
  * points but in no cell.
  *
+ * Pieces (a parallel pipeline, pvbatch or pvserver under MPI): every rank
+ * runs the same simulation (the Core's results do not depend on the thread
+ * count or the process) against the whole of every obstacle (the piece asked
+ * of this source is not passed upstream), and outputs the piece of the cloth
+ * it is asked for: a band of rows of grid cells (UPDATE_PIECE_NUMBER of
+ * UPDATE_NUMBER_OF_PIECES) with UPDATE_NUMBER_OF_GHOST_LEVELS rows more on
+ * either side marked as ghost cells, and the points of those rows, those
+ * another piece owns marked as ghost points (vtkGhostType, DUPLICATECELL and
+ * DUPLICATEPOINT). The field data is whole on every piece; the loop (port 1)
+ * and the scene's obstacles (port 2) are output by piece 0 only.
+ *
  * Parameter values are checked when the pipeline executes, not in the setters:
  * a NaN, negative or out-of-range value gives an error naming the property and an
  * empty output, and the cached simulation is left as it was. Each property's
@@ -54,6 +65,7 @@ class vtkTable;
 namespace cloth
 {
 class Simulation;
+struct ClothGrid;
 }
 
 class VTKCLOTHSIMULATION_EXPORT vtkClothSimulation : public vtkPolyDataAlgorithm
@@ -483,11 +495,12 @@ private:
   bool ReadStartTime();
   bool IsKesScene() const;
   /// Builds (when stale or asked for an earlier time) and advances the KES
-  /// test of a KES scene; false after an error.
-  bool RunKesTest(double time, vtkPolyData* output, vtkTable* loop, vtkPolyData* obstacles);
-  /// The field data of a .csv MaterialFile's fit, when one was used, and the
-  /// time of every output, s.
-  void FinishOutputs(double time, vtkPolyData* output, vtkTable* loop, vtkPolyData* obstacles);
+  /// test of a KES scene into the outputs; false after an error.
+  bool RunKesTest(double time, vtkInformationVector* outputVector);
+  /// The field data of a .csv MaterialFile's fit, when one was used; the
+  /// piece of the cloth on `grid` asked of each output (the loop and the
+  /// scene's obstacles on piece 0 only); the time of every output, s.
+  void FinishOutputs(double time, const cloth::ClothGrid& grid, vtkInformationVector* outputVector);
 
   struct vtkInternals;
   vtkInternals* Internals;

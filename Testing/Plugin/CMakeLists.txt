@@ -9,6 +9,12 @@ add_executable(TestClothObstaclePipeline TestClothObstaclePipeline.cxx)
 target_link_libraries(TestClothObstaclePipeline PRIVATE ClothSimulation::vtkClothSimulation)
 add_test(NAME Plugin.ClothObstaclePipeline COMMAND TestClothObstaclePipeline)
 
+# Piece requests (the ranks of a parallel pipeline, one after another): the
+# pieces are the cloth once, with ghosts; the MPI run is Python.ClothPiecesMPI.
+add_executable(TestClothPieces TestClothPieces.cxx)
+target_link_libraries(TestClothPieces PRIVATE ClothSimulation::vtkClothSimulation VTK::FiltersSources)
+add_test(NAME Plugin.ClothPieces COMMAND TestClothPieces)
+
 add_executable(TestClothSimulationImage TestClothSimulationImage.cxx)
 target_link_libraries(TestClothSimulationImage PRIVATE
   ClothSimulation::vtkClothSimulation
