@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libgtest-dev libbenchmark-dev
   qtbase5-dev qttools5-dev libqt5svg5-dev qtxmlpatterns5-dev-tools libqt5opengl5-dev
   libopenmpi-dev libhdf5-openmpi-dev libnetcdf-dev
+  openmpi-bin  # mpiexec, for the MPI tests (libopenmpi-dev pulls it in today; named, as the tests need it)
   python3-dev libutfcpp-dev liblz4-dev libdouble-conversion-dev
   libglew-dev libtiff-dev libx11-dev libxt-dev
   xvfb xauth

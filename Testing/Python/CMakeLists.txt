@@ -1,6 +1,7 @@
 # pvpython tests: the plugin as a ParaView user scripts it. Run under xvfb-run -a
 # (the play test renders).
 find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
+find_program(PVBATCH_EXECUTABLE pvbatch REQUIRED)
 foreach (test IN ITEMS TestClothPlay TestClothBadInput TestClothKesLoop TestClothIntegrators TestClothObstacles
     TestClothDefaultScene TestClothCheckpoint)
   add_test(NAME Python.${test}
@@ -9,6 +10,36 @@ foreach (test IN ITEMS TestClothPlay TestClothBadInput TestClothKesLoop TestClot
   set_tests_properties(Python.${test} PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}")
 endforeach ()
+
+# MPI runs (issue 17), 2 ranks. Debian's Open MPI refuses to start as root
+# without --allow-run-as-root, and 2 ranks on a machine of fewer cores without
+# --oversubscribe; --bind-to none lets the ranks move between the cores the
+# other tests ctest runs at once also use. The environment keeps the tests off
+# the network: shared memory between the ranks (btl self,vader), the runtime's
+# own channel on loopback, and no single-copy (CMA) transfers, which need
+# ptrace rights that containers often withhold.
+if (NOT MPIEXEC_EXECUTABLE)
+  message(FATAL_ERROR "mpiexec not found (FindMPI's MPIEXEC_EXECUTABLE): the MPI tests need Open MPI's "
+    "launcher, Debian's openmpi-bin (scripts/install-deps.sh installs it)")
+endif ()
+set(CLOTH_MPIEXEC "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe --bind-to none ${MPIEXEC_NUMPROC_FLAG} 2)
+set(CLOTH_MPI_ENVIRONMENT OMPI_MCA_btl=self,vader OMPI_MCA_oob_tcp_if_include=lo
+  OMPI_MCA_btl_vader_single_copy_mechanism=none)
+
+# The source's pieces under pvbatch on 2 ranks against one process's run
+# (Plugin.ClothPieces checks the pieces themselves).
+set(pieces_dir "${CMAKE_BINARY_DIR}/Testing/Temporary/pieces")
+add_test(NAME Python.ClothPiecesReference
+  COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestClothPiecesMPI.py"
+    "${CLOTH_PLUGIN_LIBRARY}" reference "${pieces_dir}")
+set_tests_properties(Python.ClothPiecesReference PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}" FIXTURES_SETUP cloth_pieces)
+add_test(NAME Python.ClothPiecesMPI
+  COMMAND ${CLOTH_MPIEXEC} "${PVBATCH_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestClothPiecesMPI.py"
+    "${CLOTH_PLUGIN_LIBRARY}" check "${pieces_dir}")
+set_tests_properties(Python.ClothPiecesMPI PROPERTIES LABELS "mpi"
+  ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR};${CLOTH_MPI_ENVIRONMENT}"
+  FIXTURES_REQUIRED cloth_pieces PROCESSORS 2 PASS_REGULAR_EXPRESSION "all checks passed")
 
 # The main job's output (the default scene), small: clothsim writes a series
 # and the scene's obstacles, pvpython reads them back.
@@ -79,7 +110,6 @@ set_tests_properties(Python.ExampleStates PROPERTIES LABELS "example"
 
 # The README's pictures: the script still renders every one of them, on coarse
 # grids (checked only to be drawn, not against the committed full-size ones).
-find_program(PVBATCH_EXECUTABLE pvbatch REQUIRED)
 add_test(NAME Python.RenderPictures
   COMMAND "${PVBATCH_EXECUTABLE}" --force-offscreen-rendering "${CMAKE_SOURCE_DIR}/scripts/render-pictures.py"
     "${CLOTH_PLUGIN_LIBRARY}" "${CMAKE_BINARY_DIR}/Testing/Temporary/pictures" --coarse)
