@@ -3,7 +3,7 @@
 find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
 find_program(PVBATCH_EXECUTABLE pvbatch REQUIRED)
 foreach (test IN ITEMS TestClothPlay TestClothBadInput TestClothKesLoop TestClothIntegrators TestClothObstacles
-    TestClothDefaultScene TestClothCheckpoint)
+    TestClothDefaultScene TestClothCheckpoint TestClothStudyCases)
   add_test(NAME Python.${test}
     COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py" "${CLOTH_PLUGIN_LIBRARY}")
@@ -40,6 +40,19 @@ add_test(NAME Python.ClothPiecesMPI
 set_tests_properties(Python.ClothPiecesMPI PROPERTIES LABELS "mpi"
   ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR};${CLOTH_MPI_ENVIRONMENT}"
   FIXTURES_REQUIRED cloth_pieces PROCESSORS 2 PASS_REGULAR_EXPRESSION "all checks passed")
+
+# The distributed study: ten cases on one process and on 2 ranks, the same
+# table, a bad case reported in its row. A plain-Python driver (not pvpython,
+# which is an MPI singleton) launches both.
+find_program(SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME Python.StudyMPI
+  COMMAND "${SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestStudyMPI.py" "${CLOTH_MPIEXEC}"
+    "${PVPYTHON_EXECUTABLE}" "${PVBATCH_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Data/examples/study.py"
+    "${CMAKE_SOURCE_DIR}/Testing/Data/study/ten-cases.csv" "${CLOTH_PLUGIN_LIBRARY}"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/study")
+set_tests_properties(Python.StudyMPI PROPERTIES LABELS "mpi;example"
+  ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR};${CLOTH_MPI_ENVIRONMENT}"
+  PROCESSORS 2 PASS_REGULAR_EXPRESSION "all checks passed")
 
 # The main job's output (the default scene), small: clothsim writes a series
 # and the scene's obstacles, pvpython reads them back.
@@ -185,7 +198,6 @@ set_tests_properties(Apps.ClothsimCusick PROPERTIES
   PASS_REGULAR_EXPRESSION "Cusick drape coefficient DC = 0\\.[0-9]+, [1-9][0-9]* nodes.*\"drape_coefficient\": 0\\.")
 
 # The validation workflow end to end on three fabrics of a measured table.
-find_program(SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_test(NAME Apps.ClothsimValidate
   COMMAND "${SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestClothsimValidate.py" $<TARGET_FILE:clothsim>
     "${CMAKE_SOURCE_DIR}/Testing/Data/validation/three-fabrics.csv"

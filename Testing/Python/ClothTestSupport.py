@@ -2,12 +2,16 @@
 line, capture VTK error messages, report failures with a non-zero exit."""
 import sys
 
-from paraview import simple
 from paraview.vtk import vtkOutputWindow, vtkStringOutputWindow
 
 
 def load_plugin():
     """Loads the plugin library named by argv[1] into the caller's namespace."""
+    # Imported here: paraview.simple starts a ParaView session (an MPI
+    # singleton), which a plain-Python test driver that launches mpiexec
+    # itself must not be.
+    from paraview import simple
+
     if len(sys.argv) < 2:
         sys.exit("usage: pvpython %s /path/to/ClothSimulation.so" % sys.argv[0])
     simple.LoadPlugin(sys.argv[1], remote=False, ns=vars(simple))
