@@ -27,10 +27,8 @@ BoxHash::Key BoxHash::keyOf(const Vec3& p) const
   return { index(p.x), index(p.y), index(p.z) };
 }
 
-void BoxHash::build(const std::vector<Bounds>& boxes, const std::vector<std::uint8_t>& group, double cell)
+void BoxHash::build(double cell)
 {
-  Boxes = boxes;
-  Group = group;
   double longest = 0.0;
   for (const Bounds& b : Boxes)
   {

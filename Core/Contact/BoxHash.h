@@ -22,10 +22,16 @@ namespace cloth
 class BoxHash
 {
 public:
-  /// Files boxes[k] (m) under the cells of edge at least `cell` (m, > 0) that
-  /// it covers; group[k] tags it for forEachOverlap. Boxes that are not finite
-  /// are left out.
-  void build(const std::vector<Bounds>& boxes, const std::vector<std::uint8_t>& group, double cell);
+  /// The boxes to file (m) and a group tag for each (overlappingPairs), filled
+  /// in place by the caller before build(): the hash keeps them, and they are
+  /// not copied.
+  std::vector<Bounds>& boxes() { return Boxes; }
+  std::vector<std::uint8_t>& groups() { return Group; }
+
+  /// Files boxes()[k] under the cells of edge at least `cell` (m, > 0) that it
+  /// covers. Boxes that are not finite are left out; groups() must have one
+  /// tag per box.
+  void build(double cell);
 
   /// Each pair of overlapping boxes (k < l) from different groups (or of any
   /// groups when !acrossGroupsOnly) for which accept(k, l) holds, appended to

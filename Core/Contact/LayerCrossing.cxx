@@ -32,16 +32,15 @@ LayerCrossingCheck checkLayerCrossing(const ClothState& s, const double* x0, con
     for (long long k = first; k < last; ++k)
     {
       const PrimitivePair start = search.closest(static_cast<std::size_t>(k), x0, y0, z0);
-      const std::array<std::uint32_t, 4> v = search.vertices(static_cast<std::size_t>(k));
       Vec3 u[4];
       Vec3 mean{};
       for (int i = 0; i < 4; ++i)
       {
-        u[i] = displacement(v[i]);
+        u[i] = displacement(start.vertex[i]);
         mean += 0.25 * u[i];
       }
       // A vertex-triangle pair's first primitive is its one vertex.
-      const int split = static_cast<std::size_t>(k) < search.pointTriangles() ? 1 : 2;
+      const int split = start.edgeEdge ? 2 : 1;
       double first = 0.0, second = 0.0;
       for (int i = 0; i < 4; ++i)
       {

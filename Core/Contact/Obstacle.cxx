@@ -31,6 +31,12 @@ void requirePositiveLength(const char* what, double value)
 constexpr double Infinity = std::numeric_limits<double>::infinity();
 } // namespace
 
+Bounds merged(const Bounds& a, const Bounds& b)
+{
+  return { { std::min(a.low.x, b.low.x), std::min(a.low.y, b.low.y), std::min(a.low.z, b.low.z) },
+    { std::max(a.high.x, b.high.x), std::max(a.high.y, b.high.y), std::max(a.high.z, b.high.z) } };
+}
+
 double Bounds::distanceTo(const Vec3& p) const
 {
   const double dx = std::max({ low.x - p.x, 0.0, p.x - high.x });

@@ -30,6 +30,9 @@ struct Bounds
   double distanceTo(const Vec3& p) const;
 };
 
+/// The smallest box holding a and b.
+Bounds merged(const Bounds& a, const Bounds& b);
+
 /// What an obstacle is, for a front end that draws it (the plugin's Obstacles
 /// output): the analytic shapes with their dimensions at the current time; a
 /// plane or a triangle mesh by its kind alone (a plane has no extent to draw, a

@@ -9,18 +9,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 
 namespace cloth
 {
-
-bool gridNeighbours(const ClothGrid& g, std::size_t p, std::size_t q)
-{
-  const long long nx = g.nx;
-  const long long di = static_cast<long long>(p) / nx - static_cast<long long>(q) / nx;
-  const long long dj = static_cast<long long>(p) % nx - static_cast<long long>(q) % nx;
-  return std::llabs(di) <= 2 && std::llabs(dj) <= 2;
-}
 
 double repulsionEnergy(double r, double h, double c0)
 {

@@ -61,9 +61,6 @@ struct SelfRepulsion
 /// other are 3 Spacings apart.
 constexpr double MaxThicknessInSpacings = 2.0;
 
-/// True when p and q are within the bending stencil of each other.
-bool gridNeighbours(const ClothGrid& grid, std::size_t p, std::size_t q);
-
 /// R(d) (J), -dR/dd (N, > 0 pushes apart) and d2R/dd2 (N/m) of eq. 6 with the
 /// thickness h (m) for the rest distance; 0 for d >= h.
 double repulsionEnergy(double d, double h, double c0);

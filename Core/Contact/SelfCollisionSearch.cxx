@@ -18,13 +18,6 @@ namespace
 constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
 const Bounds NoBox{ { NaN, NaN, NaN }, { NaN, NaN, NaN } };
 
-/// Grows b to hold p.
-void include(Bounds& b, const Vec3& p)
-{
-  b.low = { std::min(b.low.x, p.x), std::min(b.low.y, p.y), std::min(b.low.z, p.z) };
-  b.high = { std::max(b.high.x, p.x), std::max(b.high.y, p.y), std::max(b.high.z, p.z) };
-}
-
 Bounds grown(Bounds b, double margin)
 {
   b.low -= Vec3{ margin, margin, margin };
@@ -50,8 +43,8 @@ Bounds boxOf(const std::array<std::uint32_t, N>& vertices, const Ends& at, doubl
   Bounds b{ at.start(vertices[0]), at.start(vertices[0]) };
   for (std::uint32_t v : vertices)
   {
-    include(b, at.start(v));
-    include(b, at.end(v));
+    b = merged(b, { at.start(v), at.start(v) });
+    b = merged(b, { at.end(v), at.end(v) });
   }
   return grown(b, margin);
 }
@@ -71,6 +64,14 @@ double longestEdge(const std::vector<std::array<std::uint32_t, 2>>& edges, const
   return longest;
 }
 } // namespace
+
+bool gridNeighbours(const ClothGrid& g, std::size_t p, std::size_t q)
+{
+  const long long nx = g.nx;
+  const long long di = static_cast<long long>(p) / nx - static_cast<long long>(q) / nx;
+  const long long dj = static_cast<long long>(p) % nx - static_cast<long long>(q) % nx;
+  return std::llabs(di) <= 2 && std::llabs(dj) <= 2;
+}
 
 void SelfCollisionSearch::buildPrimitives(const ClothState& s)
 {
@@ -129,19 +130,22 @@ void SelfCollisionSearch::findSwept(
   }
   const Vec3 shift = counted > 0 ? (1.0 / static_cast<double>(counted)) * mean : Vec3{};
   const Ends at{ x0, y0, z0, s.x.data(), s.y.data(), s.z.data(), shift };
-  VertexTriangleBoxes.resize(n + Triangles.size());
+  std::vector<Bounds>& vertexTriangleBoxes = VertexTriangleHash.boxes();
+  vertexTriangleBoxes.resize(n + Triangles.size());
   for (std::size_t p = 0; p < n; ++p)
   {
-    VertexTriangleBoxes[p] = s.isPresent(p) ? boxOf(std::array<std::uint32_t, 1>{ static_cast<std::uint32_t>(p) }, at, margin) : NoBox;
+    vertexTriangleBoxes[p] =
+      s.isPresent(p) ? boxOf(std::array<std::uint32_t, 1>{ static_cast<std::uint32_t>(p) }, at, margin) : NoBox;
   }
   for (std::size_t t = 0; t < Triangles.size(); ++t)
   {
-    VertexTriangleBoxes[n + t] = boxOf(Triangles[t], at, margin);
+    vertexTriangleBoxes[n + t] = boxOf(Triangles[t], at, margin);
   }
-  EdgeBoxes.resize(Edges.size());
+  std::vector<Bounds>& edgeBoxes = EdgeHash.boxes();
+  edgeBoxes.resize(Edges.size());
   for (std::size_t e = 0; e < Edges.size(); ++e)
   {
-    EdgeBoxes[e] = boxOf(Edges[e], at, margin);
+    edgeBoxes[e] = boxOf(Edges[e], at, margin);
   }
   search(s, longestEdge(Edges, at) + 2.0 * margin);
 }
@@ -150,19 +154,16 @@ void SelfCollisionSearch::search(const ClothState& s, double cell)
 {
   const ClothGrid& g = s.grid;
   const std::size_t n = s.size();
-  auto neighbours = [&](std::uint32_t p, std::uint32_t q) {
-    const long long di = static_cast<long long>(p / g.nx) - static_cast<long long>(q / g.nx);
-    const long long dj = static_cast<long long>(p % g.nx) - static_cast<long long>(q % g.nx);
-    return std::llabs(di) <= 2 && std::llabs(dj) <= 2;
-  };
+  auto neighbours = [&](std::uint32_t p, std::uint32_t q) { return gridNeighbours(g, p, q); };
   // A cell no smaller than a thousandth of the sheet's spacing: a cloth whose
   // edges all collapsed to a point still gets a finite table.
   cell = std::max(cell, 1e-3 * g.spacing);
 
-  VertexTriangleGroups.resize(VertexTriangleBoxes.size());
-  std::fill(VertexTriangleGroups.begin(), VertexTriangleGroups.begin() + static_cast<long>(n), 0);
-  std::fill(VertexTriangleGroups.begin() + static_cast<long>(n), VertexTriangleGroups.end(), 1);
-  VertexTriangleHash.build(VertexTriangleBoxes, VertexTriangleGroups, cell);
+  std::vector<std::uint8_t>& groups = VertexTriangleHash.groups();
+  groups.resize(n + Triangles.size());
+  std::fill(groups.begin(), groups.begin() + static_cast<long>(n), 0);
+  std::fill(groups.begin() + static_cast<long>(n), groups.end(), 1);
+  VertexTriangleHash.build(cell);
   // Vertices come first: in a pair (k, l), k is the vertex, l - n the triangle.
   VertexTriangleHash.overlappingPairs(true, [&](std::uint32_t v, std::uint32_t l) {
     const auto& t = Triangles[l - n];
@@ -173,8 +174,8 @@ void SelfCollisionSearch::search(const ClothState& s, double cell)
     pair.second -= static_cast<std::uint32_t>(n);
   }
 
-  EdgeGroups.assign(EdgeBoxes.size(), 0);
-  EdgeHash.build(EdgeBoxes, EdgeGroups, cell);
+  EdgeHash.groups().assign(Edges.size(), 0);
+  EdgeHash.build(cell);
   EdgeHash.overlappingPairs(false, [&](std::uint32_t k, std::uint32_t l) {
     const auto& a = Edges[k];
     const auto& b = Edges[l];

@@ -34,6 +34,10 @@ struct PrimitivePair
   bool edgeEdge;   // two edges (else a vertex, first, and a triangle)
 };
 
+/// True when p and q are within the bending stencil of each other (|di| and
+/// |dj| <= 2): such pairs are no candidates.
+bool gridNeighbours(const ClothGrid& grid, std::size_t p, std::size_t q);
+
 class SelfCollisionSearch
 {
 public:
@@ -61,17 +65,14 @@ public:
 
 private:
   void buildPrimitives(const ClothState& s);
-  /// The candidates from the boxes in VertexTriangleBoxes and EdgeBoxes.
+  /// The candidates from the boxes filled into the two hashes.
   void search(const ClothState& s, double cell);
 
   std::size_t Particles = 0; // the primitives below are those of this many particles' grid
   std::vector<std::array<std::uint32_t, 3>> Triangles;
   std::vector<std::array<std::uint32_t, 2>> Edges;
-  std::vector<Bounds> VertexTriangleBoxes; // the vertices, then the triangles
-  std::vector<std::uint8_t> VertexTriangleGroups;
-  std::vector<Bounds> EdgeBoxes;
-  std::vector<std::uint8_t> EdgeGroups;
-  BoxHash VertexTriangleHash, EdgeHash;
+  BoxHash VertexTriangleHash; // the vertices' boxes, then the triangles'
+  BoxHash EdgeHash;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> PointTriangle; // (vertex, triangle)
   std::vector<std::pair<std::uint32_t, std::uint32_t>> EdgeEdge;      // (edge, edge)
 };

@@ -29,11 +29,6 @@ Bounds triangleBox(const Vec3& a, const Vec3& b, const Vec3& c)
     { std::max({ a.x, b.x, c.x }), std::max({ a.y, b.y, c.y }), std::max({ a.z, b.z, c.z }) } };
 }
 
-Bounds merged(const Bounds& a, const Bounds& b)
-{
-  return { { std::min(a.low.x, b.low.x), std::min(a.low.y, b.low.y), std::min(a.low.z, b.low.z) },
-    { std::max(a.high.x, b.high.x), std::max(a.high.y, b.high.y), std::max(a.high.z, b.high.z) } };
-}
 } // namespace
 
 TriangleMeshObstacle::TriangleMeshObstacle(std::vector<Vec3> vertices, std::vector<std::array<int, 3>> triangles)

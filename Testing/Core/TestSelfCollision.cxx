@@ -198,7 +198,9 @@ TEST(SelfCollision, BoxHashFindsEachOverlapOfABruteForceSearchOnce)
   for (bool across : { false, true })
   {
     BoxHash hash;
-    hash.build(boxes, groups, 0.05);
+    hash.boxes() = boxes;
+    hash.groups() = groups;
+    hash.build(0.05);
     std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
     hash.overlappingPairs(across, [](std::uint32_t, std::uint32_t) { return true; }, pairs);
     const std::set<std::pair<std::uint32_t, std::uint32_t>> found(pairs.begin(), pairs.end());
