@@ -31,6 +31,16 @@ void requirePositiveLength(const char* what, double value)
 constexpr double Infinity = std::numeric_limits<double>::infinity();
 } // namespace
 
+double fastestSurface(const ObstacleSet& obstacles)
+{
+  double fastest = 0.0;
+  for (const auto& obstacle : obstacles)
+  {
+    fastest = std::max(fastest, obstacle->speedMax());
+  }
+  return fastest;
+}
+
 Bounds merged(const Bounds& a, const Bounds& b)
 {
   return { { std::min(a.low.x, b.low.x), std::min(a.low.y, b.low.y), std::min(a.low.z, b.low.z) },

@@ -75,6 +75,9 @@ public:
 
 using ObstacleSet = std::vector<std::shared_ptr<Obstacle>>;
 
+/// The fastest surface point of any of the obstacles, m/s (0 without any).
+double fastestSurface(const ObstacleSet& obstacles);
+
 /// The solid below the plane through `point` with outward normal `normal`
 /// (normalised here): a floor, or an inclined plane.
 class PlaneObstacle : public Obstacle

@@ -39,6 +39,7 @@ struct RowAccumulator
 {
   double omegaSquaredMax = 0.0;
   double speedMax = 0.0;
+  double accelerationMax = 0.0;
   double airSpeedMax = 0.0;
   double strainMax = -1.0;
   double stretchEnergy = 0.0;
@@ -618,6 +619,7 @@ void gatherParticle(const Assembly& c, int i, int j, RowAccumulator& acc)
     const double speedSquared = dot(vel, vel);
     acc.kineticEnergy += 0.5 * mp * speedSquared;
     acc.speedMax = std::max(acc.speedMax, std::sqrt(speedSquared));
+    acc.accelerationMax = std::max(acc.accelerationMax, norm(force) / mp);
     acc.omegaSquaredMax = std::max(acc.omegaSquaredMax, sum.omegaSquared);
   }
 }
@@ -633,6 +635,7 @@ ForceSummary sumRows(const Assembly& c, const std::vector<RowAccumulator>& rows)
   {
     summary.omegaSquaredMax = std::max(summary.omegaSquaredMax, r.omegaSquaredMax);
     summary.speedMax = std::max(summary.speedMax, r.speedMax);
+    summary.accelerationMax = std::max(summary.accelerationMax, r.accelerationMax);
     // |d(|n.U| U)/dU| <= 2 |U| and area / mass = 1 / w for every particle.
     summary.dampingRateMax = std::max(
       summary.dampingRateMax, 2.0 * c.c3 * r.airSpeedMax * c.inverseDensity + c.model.viscousDamping);

@@ -98,6 +98,9 @@ struct ForceSummary
   // within the prediction step.
   double omegaSquaredMax = 0.0;
   double speedMax = 0.0;       // fastest free particle, m/s
+  // Largest |F| / m over free particles, m/s^2 (the assembled forces, before
+  // the self-collision repulsion, which has a step bound of its own).
+  double accelerationMax = 0.0;
   // Largest rate |dF/dv| / m of the velocity-proportional forces (air drag and
   // viscous damping) over free particles, 1/s.
   double dampingRateMax = 0.0;

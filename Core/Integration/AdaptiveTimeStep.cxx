@@ -37,6 +37,20 @@ double stableTimeStep(const ForceSummary& summary, double spacing, const StepCon
   return h;
 }
 
+double contactStopStep(const ForceSummary& summary, double obstacleSpeed, double spacing, const StepControl& control)
+{
+  const double closing = summary.speedMax + obstacleSpeed;
+  const double reach = control.maxStrainChange * spacing;
+  const double a = summary.accelerationMax;
+  if (closing <= 0.0 && a <= 0.0)
+  {
+    return control.maxStep;
+  }
+  // The positive root of a h^2 / 2 + closing h = reach, in the form that does
+  // not cancel when a is small.
+  return 2.0 * reach / (closing + std::sqrt(closing * closing + 2.0 * a * reach));
+}
+
 double landingTimeStep(double stableStep, double remaining, const StepControl& control)
 {
   if (remaining <= stableStep)

@@ -8,6 +8,13 @@
 //   damping:   h * gamma_max <= 2 CFL, gamma_max the largest rate |dF/dv| / m
 //              of air drag plus viscous damping, the stability limit of an
 //              explicit damping step.
+// With obstacles, a fourth bound, of MaxStrainChange (contactStopStep): an
+// obstacle stops a particle within a step while its neighbour goes on, so no
+// free particle may move (against the obstacles' fastest surface point) by
+// more than MaxStrainChange * sigma in one step. The stiffness bound cannot see
+// that coming: a cloth whose wells have no stiffness at rest (the Custom
+// fabric) took its first step of MaxTimeStep onto a sphere, reached 19 %
+// strain in it and blew up.
 // The factor 2 is the symplectic Euler's; the other explicit methods have their
 // own (explicitStabilityLimit). The semi-implicit step has no stability bound
 // and adapts differently (SemiImplicitStepper, SemiImplicitEuler.h).
@@ -32,6 +39,12 @@ double explicitStabilityLimit(Integrator integrator);
 /// may fall below control.minStep, which the caller reports as an error.
 double stableTimeStep(const ForceSummary& summary, double spacing, const StepControl& control,
   double previousStep, double stabilityLimit = 2.0);
+
+/// The longest step (s) in which no free particle, starting at
+/// summary.speedMax and accelerated by summary.accelerationMax, closes on an
+/// obstacle moving at obstacleSpeed (m/s) by more than
+/// control.maxStrainChange * spacing: (v + V) h + a h^2 / 2 <= e sigma.
+double contactStopStep(const ForceSummary& summary, double obstacleSpeed, double spacing, const StepControl& control);
 
 /// The step to take (s) given the stable step and the time left to the next
 /// output (s): remaining / n with n the fewest equal steps no longer than

@@ -31,8 +31,12 @@ StepResult ExplicitStepper::advance(StepContext& c, double target)
   ClothState& s = c.state;
   // The forces at x0, v0 are already evaluated (at the start, or at the
   // previous step's end), so the step size comes from this configuration.
-  const double stable = stableTimeStep(
+  double stable = stableTimeStep(
     c.summary, s.grid.spacing, c.control, s.lastTimeStep, explicitStabilityLimit(c.control.integrator));
+  if (!c.obstacles.empty())
+  {
+    stable = std::min(stable, contactStopStep(c.summary, fastestSurface(c.obstacles), s.grid.spacing, c.control));
+  }
   if (stable < c.control.minStep)
   {
     std::ostringstream msg;

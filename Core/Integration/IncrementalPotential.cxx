@@ -632,11 +632,7 @@ void IncrementalPotential::begin(const ClothState& s, const ForceField& forces, 
     (model.contact.staticFriction > 0.0 || model.contact.kineticFriction > 0.0);
   // Beyond this a move is checked for crossing a surface (obstaclePass).
   const double clearanceReach = std::max(4.0 * g.spacing, 2.0 * model.contact.thickness);
-  double obstacleSpeed = 0.0; // m/s
-  for (const auto& obstacle : obstacles)
-  {
-    obstacleSpeed = std::max(obstacleSpeed, obstacle->speedMax());
-  }
+  const double obstacleSpeed = fastestSurface(obstacles); // m/s
 
   const Vec3 gravityDrop = (h * h) * model.gravity;
   parallelFor(0, static_cast<long long>(n), [&](long long q) {

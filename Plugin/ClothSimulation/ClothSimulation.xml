@@ -317,13 +317,14 @@
       </DoubleVectorProperty>
 
       <DoubleVectorProperty name="C3" command="SetC3"
-        number_of_elements="1" default_values="0">
+        number_of_elements="1" default_values="0.6">
         <DoubleRangeDomain name="range" min="0" max="10" />
         <Documentation>
           C3, air resistance coefficient of eq. 21, in kg/m^3 (0 or more). Each particle
           feels C3 a |n.U| U, with a its area, n the surface normal and U the wind
-          relative to the particle. 0 is vacuum; about 0.6 is air (half the density of
-          air times the drag coefficient of a flat plate).
+          relative to the particle. 0 is vacuum; the default 0.6 is air (half the density
+          of air times the drag coefficient of a flat plate): without it a cloth without
+          bending rigidity (the Custom fabric) whips its free corners to tens of m/s.
         </Documentation>
       </DoubleVectorProperty>
 
@@ -426,7 +427,10 @@
           Semi-implicit step: the largest change of any yarn segment's strain one step
           may make (greater than 0; 0.01 = 1 %). A step that goes further is retried
           shorter, and an easy step lets the next one grow: this is what sets the
-          semi-implicit step, since it has no stability bound.
+          semi-implicit step, since it has no stability bound. The explicit methods,
+          with obstacles, keep each step short enough that a particle an obstacle stops
+          strains its neighbours by no more than this: no free particle closes on an
+          obstacle by more than Max Strain Change x Spacing in one step.
         </Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Integrator" value="1" />

@@ -28,7 +28,8 @@ add_executable(ClothCoreTests
   TestStretchForce.cxx
   TestTwistForce.cxx
   TestKesInstrument.cxx
-  TestWaveScene.cxx)
+  TestWaveScene.cxx
+  TestWhip.cxx)
 target_link_libraries(ClothCoreTests PRIVATE ClothCore GTest::gtest_main)
 target_compile_definitions(ClothCoreTests PRIVATE "CLOTH_DATA_DIR=\"${CMAKE_SOURCE_DIR}/Data\"")
 gtest_discover_tests(ClothCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)

@@ -114,21 +114,7 @@ TEST_P(ResumeIsBitIdentical, ToTheRunThatWroteTheCheckpoint)
   std::remove(path.c_str());
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryIntegrator, ResumeIsBitIdentical,
-  ::testing::Values(Integrator::ExplicitEuler, Integrator::SemiImplicitEuler, Integrator::Leapfrog,
-    Integrator::RungeKutta4, Integrator::ImplicitEulerNewton),
-  [](const ::testing::TestParamInfo<Integrator>& info) {
-    std::string name = integratorName(info.param);
-    std::string out;
-    for (char c : name)
-    {
-      if (std::isalnum(static_cast<unsigned char>(c)))
-      {
-        out += c;
-      }
-    }
-    return out;
-  });
+INSTANTIATE_TEST_SUITE_P(EveryIntegrator, ResumeIsBitIdentical, fixtures::everyIntegrator(), fixtures::integratorTestName);
 
 /// The message of the ArchiveError `resume` throws; "" when it does not throw.
 template <class Resume>

@@ -132,6 +132,12 @@ TEST(Drape, CusickTestReadsTheDrapeOnceItHasStoppedMoving)
   StepControl control;
   control.integrator = Integrator::ImplicitEulerNewton;
   control.maxStep = 0.04;
+  // The tolerance the stricter criterion below needs (runCusickTest lowers
+  // it to a tenth of the settling speed's move over a step, not below 1e-5):
+  // with it, both runs take the same path. At the looser one's own tolerance
+  // the path differs (the hysteresis keeps the solve's inexactness): DC 0.528
+  // against 0.513 in air.
+  control.newtonTolerance = 1e-5;
   CusickSettling settling;
   settling.maxTime = 6.0;
   const CusickResult settled = runCusickTest(scene, model, control, settling);

@@ -178,6 +178,7 @@ TEST(HangingCloth, ViscousDampingDecaysRigidMotionAtItsRate)
   SceneParameters sc = scene(5, 0.05, Pinning::None);
   ModelParameters model;
   model.gravity = Vec3{ 0.0, 0.0, 0.0 };
+  model.c3 = 0.0; // in vacuum: air would add its own drag
   model.viscousDamping = 3.0;
   ClothState start = makeHangingCloth(sc, model);
   std::fill(start.vy.begin(), start.vy.end(), 1.0);

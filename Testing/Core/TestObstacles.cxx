@@ -7,6 +7,7 @@
 #include "ObstacleContact.h"
 #include "Simulation.h"
 #include "TestMeshes.h"
+#include "TestUtilities.h"
 #include "TriangleMeshObstacle.h"
 
 #include <gtest/gtest.h>
@@ -256,14 +257,7 @@ TEST_P(DropOnSphere, ClothComesToRestOnTheSphereNeverDeeperThanATenthOfTheThickn
   EXPECT_GT(sim.contacts().contacts, 20);
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryIntegrator, DropOnSphere,
-  ::testing::Values(Integrator::ExplicitEuler, Integrator::SemiImplicitEuler, Integrator::Leapfrog,
-    Integrator::RungeKutta4, Integrator::ImplicitEulerNewton),
-  [](const ::testing::TestParamInfo<Integrator>& info) {
-    std::string name = integratorName(info.param);
-    name.erase(std::remove_if(name.begin(), name.end(), [](char c) { return !std::isalnum(c); }), name.end());
-    return name;
-  });
+INSTANTIATE_TEST_SUITE_P(EveryIntegrator, DropOnSphere, fixtures::everyIntegrator(), fixtures::integratorTestName);
 
 namespace
 {

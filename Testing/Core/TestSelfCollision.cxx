@@ -521,14 +521,7 @@ TEST_P(ThinFold, StripFoldingOntoItselfStaysAHalfThicknessApartAtATenthOfTheSpac
   EXPECT_EQ(with.through, 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryIntegrator, ThinFold,
-  ::testing::Values(Integrator::SemiImplicitEuler, Integrator::ImplicitEulerNewton, Integrator::ExplicitEuler,
-    Integrator::Leapfrog, Integrator::RungeKutta4),
-  [](const ::testing::TestParamInfo<Integrator>& info) {
-    std::string name = integratorName(info.param);
-    name.erase(std::remove_if(name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }), name.end());
-    return name;
-  });
+INSTANTIATE_TEST_SUITE_P(EveryIntegrator, ThinFold, fixtures::everyIntegrator(), fixtures::integratorTestName);
 
 TEST(SelfCollision, WithoutItTheThinFoldPassesThroughItself)
 {

@@ -23,6 +23,22 @@ namespace cloth
 namespace fixtures
 {
 
+/// Every integrator, for a test run with each (INSTANTIATE_TEST_SUITE_P).
+inline auto everyIntegrator()
+{
+  return ::testing::Values(Integrator::ExplicitEuler, Integrator::SemiImplicitEuler, Integrator::Leapfrog,
+    Integrator::RungeKutta4, Integrator::ImplicitEulerNewton);
+}
+
+/// The test's name for an integrator: the letters and digits of its name.
+inline std::string integratorTestName(const ::testing::TestParamInfo<Integrator>& info)
+{
+  std::string name = integratorName(info.param);
+  name.erase(std::remove_if(name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }),
+    name.end());
+  return name;
+}
+
 /// A free (unpinned) nx x ny sheet of spacing sigma, every coordinate moved by a
 /// uniform random amount of up to `amplitude` sigma, at rest.
 inline ClothState perturbedSheet(int nx, int ny, double sigma, double amplitude, unsigned seed)
@@ -128,6 +144,7 @@ inline ModelParameters internalOnly(double c0)
   ModelParameters model;
   model.c0 = c0;
   model.gravity = Vec3{ 0.0, 0.0, 0.0 };
+  model.c3 = 0.0; // air is external too
   return model;
 }
 
