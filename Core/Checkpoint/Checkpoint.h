@@ -25,7 +25,8 @@
 namespace cloth
 {
 
-constexpr std::uint32_t CheckpointFormatVersion = 2;
+// 3: the summary carries accelerationMax (the explicit contact bound reads it).
+constexpr std::uint32_t CheckpointFormatVersion = 3;
 
 /// The parameters that shape a run, as the front end names them ("Resolution"
 /// = "65 65"): a checkpoint resumes only into a run configured the same.
