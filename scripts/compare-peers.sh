@@ -51,7 +51,7 @@ for n in $sizes; do
     echo "${n}x${n} run $r: blender  $wall s"
     best_blender=$(python3 -c "print(min(float('$wall'), float('${best_blender:-inf}')))")
     # shellcheck disable=SC2086 # EXTRA holds several options
-    line=$("$build_dir/bin/clothsim" --resolution "$n" "$n" --spacing "$spacing" --preset cotton --duration 1 \
+    line=$("$build_dir/bin/clothsim" --scene hanging --resolution "$n" "$n" --spacing "$spacing" --preset cotton --duration 1 \
       --no-output --quiet --threads "$threads" $extra | tail -1)
     wall=$(json "$line" wall_s)
     echo "${n}x${n} run $r: clothsim $wall s ($(json "$line" integrator), $(json "$line" steps) steps," \
