@@ -5,10 +5,10 @@
 # include path is its own folder plus those of the folders it DEPENDS on, so a
 # header that reaches up the layering does not compile. From the bottom:
 #   Common -> State -> Parameters -> Materials
-#                                 -> Contact -> Forces
+#                                 -> Contact -> Forces -> Distributed
 #                                            -> Scenes
 #                                 -> Solvers
-#   Forces + Solvers + Scenes -> Integration; Integration + Materials -> Instruments;
+#   Forces + Solvers + Scenes + Distributed -> Integration; Integration + Materials -> Instruments;
 #   Integration -> Checkpoint
 # ClothCore is the one shared library made of all of them (README, "Architecture").
 
@@ -28,7 +28,7 @@ function(cloth_core_part folder)
 endfunction()
 
 set(cloth_core_folders
-  Common State Parameters Materials Contact Forces Solvers Scenes Integration Instruments Checkpoint)
+  Common State Parameters Materials Contact Forces Distributed Solvers Scenes Integration Instruments Checkpoint)
 foreach(folder IN LISTS cloth_core_folders)
   add_subdirectory(${folder})
 endforeach()

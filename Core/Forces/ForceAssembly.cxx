@@ -626,13 +626,15 @@ void gatherParticle(const Assembly& c, int i, int j, RowAccumulator& acc)
 
 // ---- The summary -----------------------------------------------------------
 
-/// The rows' partial sums, added in row order.
+/// The owned rows' partial sums (every row but in a distributed run, whose
+/// halo rows miss neighbours: ClothState::ownedRowFirst), added in row order.
 ForceSummary sumRows(const Assembly& c, const std::vector<RowAccumulator>& rows)
 {
   ForceSummary summary;
   summary.strainMax = -1.0;
-  for (const RowAccumulator& r : rows)
+  for (int i = c.s.firstOwnedRow(); i < c.s.endOwnedRow(); ++i)
   {
+    const RowAccumulator& r = rows[static_cast<std::size_t>(i)];
     summary.omegaSquaredMax = std::max(summary.omegaSquaredMax, r.omegaSquaredMax);
     summary.speedMax = std::max(summary.speedMax, r.speedMax);
     summary.accelerationMax = std::max(summary.accelerationMax, r.accelerationMax);

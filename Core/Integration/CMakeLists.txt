@@ -13,4 +13,4 @@ cloth_core_part(Integration
     Simulation.cxx
     SimulationArchive.cxx
     Stepper.cxx
-  DEPENDS ClothForces ClothSolvers ClothScenes)
+  DEPENDS ClothForces ClothSolvers ClothScenes ClothDistributed)

@@ -47,8 +47,9 @@ void leapfrogKick(ClothState& s, const ForceField& f, double h, const LeapfrogWo
 void updateKinematics(const ClothState& s, ForceSummary& summary)
 {
   double kinetic = 0.0, speedMax = 0.0;
-  const std::size_t n = s.size();
-  for (std::size_t p = 0; p < n; ++p)
+  // Over the owned particles: in a distributed run the halo's velocities
+  // are the neighbours' to count (ClothState::ownedRowFirst).
+  for (std::size_t p = s.ownedBegin(); p < s.ownedEnd(); ++p)
   {
     if (!s.pinned[p])
     {

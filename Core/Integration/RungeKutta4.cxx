@@ -7,8 +7,8 @@
 namespace cloth
 {
 
-void rungeKutta4Step(
-  ClothState& s, const ForceField& f0, const ModelParameters& model, double h, RungeKutta4Workspace& ws)
+void rungeKutta4Step(ClothState& s, const ForceField& f0, const ModelParameters& model, double h,
+  RungeKutta4Workspace& ws, HaloExchange* halo)
 {
   const std::size_t n = s.size();
   ClothState& stage = ws.stage;
@@ -57,12 +57,21 @@ void rungeKutta4Step(
     }, ParticleGrain);
   };
 
+  // The stage's forces; its halo rows first (the stage states are computed
+  // per particle, wrong in the halo).
+  auto stageForces = [&]() {
+    if (halo)
+    {
+      halo->exchangeMotion(stage);
+    }
+    computeForces(stage, model, h, ws.forces);
+  };
   accumulate(s, f0, 1.0, 0.5 * h);
-  computeForces(stage, model, h, ws.forces);
+  stageForces();
   accumulate(stage, ws.forces, 2.0, 0.5 * h);
-  computeForces(stage, model, h, ws.forces);
+  stageForces();
   accumulate(stage, ws.forces, 2.0, h);
-  computeForces(stage, model, h, ws.forces);
+  stageForces();
   accumulate(stage, ws.forces, 1.0, 0.0);
 
   const double sixth = h / 6.0;

@@ -10,6 +10,7 @@
 #include "ClothState.h"
 #include "ExplicitStepper.h"
 #include "ForceAssembly.h"
+#include "HaloExchange.h"
 #include "SimulationParameters.h"
 
 #include <vector>
@@ -26,15 +27,17 @@ struct RungeKutta4Workspace
 };
 
 /// Advances positions and velocities of the free particles by h (s) from the
-/// state whose forces are `forces`; does not touch time or counters.
-void rungeKutta4Step(
-  ClothState& state, const ForceField& forces, const ModelParameters& model, double h, RungeKutta4Workspace& ws);
+/// state whose forces are `forces`; does not touch time or counters. With a
+/// halo (a distributed run), each stage state's halo rows are exchanged before
+/// its forces are evaluated.
+void rungeKutta4Step(ClothState& state, const ForceField& forces, const ModelParameters& model, double h,
+  RungeKutta4Workspace& ws, HaloExchange* halo = nullptr);
 
 /// The RK4 integrator (Integrator::RungeKutta4).
 class RungeKutta4Stepper final : public ExplicitStepper
 {
 protected:
-  void move(StepContext& c, double h) override { rungeKutta4Step(c.state, c.forces, c.model, h, Stages); }
+  void move(StepContext& c, double h) override { rungeKutta4Step(c.state, c.forces, c.model, h, Stages, c.halo); }
 
 private:
   RungeKutta4Workspace Stages;

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <utility>
 
@@ -51,16 +52,39 @@ void requireThicknessWithinStencil(const ModelParameters& model, double spacing)
     throw std::invalid_argument(msg.str());
   }
 }
+
+/// A distributed run exchanges its halo where the explicit methods evaluate
+/// forces; the implicit methods' solves and the self-collision search couple
+/// particles across the whole cloth.
+void requireDistributable(const ModelParameters& model, const StepControl& control, const HaloExchange& halo)
+{
+  const Integrator method = control.integrator;
+  if (method != Integrator::ExplicitEuler && method != Integrator::Leapfrog && method != Integrator::RungeKutta4)
+  {
+    std::ostringstream msg;
+    msg << "the Integrator " << integratorName(method) << " cannot run with the cloth's rows split across "
+        << halo.ranks() << " ranks: only Explicit Euler, Leapfrog and RK4 can (or run it on one process)";
+    throw std::invalid_argument(msg.str());
+  }
+  if (model.contact.selfCollision)
+  {
+    std::ostringstream msg;
+    msg << "SelfCollision cannot run with the cloth's rows split across " << halo.ranks()
+        << " ranks: turn it off, or run on one process";
+    throw std::invalid_argument(msg.str());
+  }
+}
 } // namespace
 
-Simulation::Simulation(
-  const SceneParameters& scene, const ModelParameters& model, const StepControl& control)
-  : Simulation(makeScene(scene, model), model, control)
+Simulation::Simulation(const SceneParameters& scene, const ModelParameters& model, const StepControl& control,
+  std::shared_ptr<HaloExchange> halo)
+  : Simulation(makeScene(scene, model), model, control, std::move(halo))
 {
 }
 
-Simulation::Simulation(Scene scene, const ModelParameters& model, const StepControl& control)
-  : Simulation(std::move(scene.cloth), model, control)
+Simulation::Simulation(
+  Scene scene, const ModelParameters& model, const StepControl& control, std::shared_ptr<HaloExchange> halo)
+  : Simulation(halo ? halo->localState(scene.cloth) : std::move(scene.cloth), model, control, halo)
 {
   if (scene.drape)
   {
@@ -69,14 +93,20 @@ Simulation::Simulation(Scene scene, const ModelParameters& model, const StepCont
   }
 }
 
-Simulation::Simulation(ClothState initial, const ModelParameters& model, const StepControl& control)
+Simulation::Simulation(
+  ClothState initial, const ModelParameters& model, const StepControl& control, std::shared_ptr<HaloExchange> halo)
   : Model(model)
   , Control(control)
   , State(std::move(initial))
   , Method(makeStepper(control.integrator))
+  , Halo(std::move(halo))
 {
   validate(model);
   validate(control);
+  if (Halo)
+  {
+    requireDistributable(model, control, *Halo);
+  }
   validateGrid(State.grid);
   requireResolvableGravity(model, control, State.grid.spacing);
   requireThicknessWithinStencil(model, State.grid.spacing);
@@ -88,12 +118,30 @@ Simulation::Simulation(ClothState initial, const ModelParameters& model, const S
     throw std::invalid_argument("the initial state does not have one entry per particle");
   }
   evaluateForces(Control.maxStep, true);
+  agreeAcrossRanks();
   checkHealthy("in the initial state");
+  completeHalo();
 }
 
 void Simulation::evaluateForces(double predictionStep, bool start)
 {
   Summary = advanceHysteresisAndComputeForces(State, Model, predictionStep, Forces, start);
+}
+
+void Simulation::agreeAcrossRanks()
+{
+  if (Halo)
+  {
+    StopAgreed = Halo->reduce(State, Summary, Contacts, StopVote);
+  }
+}
+
+void Simulation::completeHalo()
+{
+  if (Halo)
+  {
+    Halo->exchangeResults(State, Forces, Contacts);
+  }
 }
 
 bool Simulation::healthy() const
@@ -123,11 +171,17 @@ void Simulation::checkHealthy(const char* when) const
 
 double Simulation::step(double target)
 {
-  StepContext c{ State, Forces, Summary, Solver, Model, Control, Obstacles };
+  StepContext c{ State, Forces, Summary, Solver, Model, Control, Obstacles, Halo.get() };
   const StepResult done = Method->advance(c, target);
   applyContacts(done.h, done.contactsInStep);
+  if (Halo)
+  {
+    // The move and the contacts are per particle, wrong in the halo.
+    Halo->exchangeMotion(State);
+  }
   evaluateForces(done.forecast, false);
   Method->afterForces(c, done.h);
+  agreeAcrossRanks();
   checkHealthy("during the step");
   State.lastTimeStep = done.h;
   ++State.stepCount;
@@ -151,12 +205,22 @@ StartPlacement Simulation::setObstacles(const ObstacleSet& added)
   }
   ClothState before = State;
   ContactField contactsBefore = Contacts;
-  const StartPlacement placement = placeOutsideObstacles(State, obstacles, Model.contact, Contacts);
+  StartPlacement placement = placeOutsideObstacles(State, obstacles, Model.contact, Contacts);
+  if (Halo)
+  {
+    // The halo's placement is its owner's (the same positions, moved alike):
+    // counted there alone. No particle moved: the deepest is +infinity.
+    placement.moved = Halo->countOwned(State, Contacts.contact);
+    Contacts.contacts = placement.moved;
+    placement.deepest =
+      -Halo->maximum(Contacts.contacts > 0 ? -placement.deepest : -std::numeric_limits<double>::infinity());
+  }
   if (placement.moved > 0)
   {
     const ForceField forcesBefore = Forces;
     const ForceSummary summaryBefore = Summary;
     evaluateForces(Control.maxStep, State.stepCount == 0);
+    agreeAcrossRanks();
     if (!healthy())
     {
       const double strain = Summary.strainMax;
@@ -173,6 +237,7 @@ StartPlacement Simulation::setObstacles(const ObstacleSet& added)
     }
   }
   Obstacles = std::move(obstacles);
+  completeHalo();
   return placement;
 }
 
@@ -216,6 +281,8 @@ bool Simulation::advanceTo(double time, const ProgressCallback& progress)
     return true;
   }
   const double start = State.time;
+  StopVote = false;
+  StopAgreed = false;
   const ClothState lastGood = State;
   const ForceField lastGoodForces = Forces;
   const ForceSummary lastGoodSummary = Summary;
@@ -238,12 +305,22 @@ bool Simulation::advanceTo(double time, const ProgressCallback& progress)
     while (State.time < time)
     {
       step(time);
+      if (StopAgreed)
+      {
+        StopAgreed = false;
+        completeHalo();
+        return false;
+      }
       if (progress && Clock::now() - lastReport >= interval)
       {
         lastReport = Clock::now();
         if (!progress((State.time - start) / (time - start)))
         {
-          return false;
+          if (!Halo)
+          {
+            return false;
+          }
+          StopVote = true; // every rank stops after the next step
         }
       }
     }
@@ -253,6 +330,7 @@ bool Simulation::advanceTo(double time, const ProgressCallback& progress)
     rollBack();
     throw;
   }
+  completeHalo();
   if (progress)
   {
     progress(1.0);

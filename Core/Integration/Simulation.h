@@ -8,6 +8,7 @@
 
 #include "ClothState.h"
 #include "ForceAssembly.h"
+#include "HaloExchange.h"
 #include "ObstacleContact.h"
 #include "SceneFactory.h"
 #include "SimulationParameters.h"
@@ -30,17 +31,29 @@ class Simulation
 public:
   /// Validates every parameter (std::invalid_argument naming the property) and
   /// builds the scene at t = 0.
-  Simulation(const SceneParameters& scene, const ModelParameters& model, const StepControl& control);
+  ///
+  /// With a halo (HaloExchange.h) the run is this rank's part of a distributed
+  /// one: it simulates the rank's rows, exchanges their halo every step and
+  /// agrees with the other ranks on every step, every check and every stop,
+  /// which all ranks must then make in the same order (the same calls with the
+  /// same arguments). Only the explicit integrators and no SelfCollision
+  /// (std::invalid_argument naming them otherwise), and no save or restore.
+  Simulation(const SceneParameters& scene, const ModelParameters& model, const StepControl& control,
+    std::shared_ptr<HaloExchange> halo = nullptr);
 
   /// Starts from a prepared state (another scene's builder): validates the model,
   /// the step control and the grid, and that there is a mass per particle.
-  Simulation(ClothState initial, const ModelParameters& model, const StepControl& control);
+  /// With a halo, `initial` is this rank's rows (HaloExchange::localState).
+  Simulation(ClothState initial, const ModelParameters& model, const StepControl& control,
+    std::shared_ptr<HaloExchange> halo = nullptr);
 
-  /// Starts from a built scene (SceneFactory.h): its cloth, and its obstacles
-  /// as the scene's own.
-  Simulation(Scene scene, const ModelParameters& model, const StepControl& control);
+  /// Starts from a built scene (SceneFactory.h): its cloth (with a halo, this
+  /// rank's rows of it), and its obstacles as the scene's own.
+  Simulation(Scene scene, const ModelParameters& model, const StepControl& control,
+    std::shared_ptr<HaloExchange> halo = nullptr);
 
-  /// Advances from the current time to `time` (s), landing on it exactly. Earlier
+  /// Advances from the current time to `time` (s), landing on it exactly.
+  /// In a distributed run every rank calls it with the same time. Earlier
   /// times are an error: the front end resets instead. A time within
   /// TimeRoundOff x max(1, |time|) of the current one counts as reached
   /// without a step. Returns false when the progress callback asked to stop
@@ -82,6 +95,9 @@ public:
   const ForceSummary& summary() const { return Summary; }
   const ModelParameters& model() const { return Model; }
   const StepControl& stepControl() const { return Control; }
+  /// The halo of a distributed run (null on one process): its piece of the
+  /// grid and the traffic so far.
+  const HaloExchange* halo() const { return Halo.get(); }
 
   /// Everything the run carries from one step to the next (the state with
   /// its hysteresis branches, time, step count and last step; the forces and
@@ -102,6 +118,13 @@ private:
   /// Forces at the current positions, the hysteresis branches advanced to them
   /// (started at 0 with `start`).
   void evaluateForces(double predictionStep, bool start);
+  /// In a distributed run, the summary and the contact count into the whole
+  /// cloth's, with this rank's vote to stop (StopVote) into StopAgreed.
+  void agreeAcrossRanks();
+  /// In a distributed run, the halo rows' velocities, forces, per-particle
+  /// results and contacts from their owners: after every public call the
+  /// halo holds what the owners hold, for the front end to output.
+  void completeHalo();
   /// No NaN, and no segment past DivergedStrain, at the current forces.
   bool healthy() const;
   void checkHealthy(const char* when) const;
@@ -120,6 +143,11 @@ private:
   ObstacleSet Obstacles;      // those and the ones added (setObstacles)
   ContactField Contacts;
   std::unique_ptr<Stepper> Method; // the integrator, with its workspace
+  std::shared_ptr<HaloExchange> Halo; // a distributed run's, or null
+  // A progress callback's request to stop, which in a distributed run every
+  // rank must act on at the same step: voted, and agreed at the next step.
+  bool StopVote = false;
+  bool StopAgreed = false;
 };
 
 } // namespace cloth

@@ -139,8 +139,23 @@ void checkRestored(const ClothState& restored, const ClothGrid& built, const For
 }
 } // namespace
 
+namespace
+{
+/// A distributed run's state is spread over its ranks: none of them could
+/// write (or take back) the whole.
+void requireOneProcess(const HaloExchange* halo)
+{
+  if (halo)
+  {
+    throw std::invalid_argument("a run whose rows are split across ranks cannot be checkpointed or resumed: "
+                                "CheckpointFile and ResumeFrom need a single-process (replicated) run");
+  }
+}
+} // namespace
+
 void Simulation::save(BinaryArchive& archive) const
 {
+  requireOneProcess(Halo.get());
   archive.putValue("integrator", static_cast<int>(Control.integrator));
   Saving saving{ archive };
   stateFields(saving, State);
@@ -153,6 +168,7 @@ void Simulation::save(BinaryArchive& archive) const
 
 void Simulation::restore(const BinaryArchive& archive)
 {
+  requireOneProcess(Halo.get());
   int integrator = -1;
   archive.getValue("integrator", integrator);
   if (integrator != static_cast<int>(Control.integrator))

@@ -11,6 +11,7 @@
 #include "BinaryArchive.h"
 #include "ClothState.h"
 #include "ForceAssembly.h"
+#include "HaloExchange.h"
 #include "LinearSolve.h"
 #include "Obstacle.h"
 #include "SimulationParameters.h"
@@ -54,6 +55,9 @@ struct StepContext
   const ModelParameters& model;
   const StepControl& control;
   const ObstacleSet& obstacles;
+  // A distributed run's halo (HaloExchange.h), null on one process: a method
+  // that evaluates forces within its step exchanges it before each evaluation.
+  HaloExchange* halo = nullptr;
 };
 
 /// How a step ended, for Simulation to finish it.

@@ -37,6 +37,20 @@ struct ClothState
   long long stepCount = 0;     // steps taken since t = 0
   double lastTimeStep = 0.0;   // the most recent dt, s
 
+  // A distributed run's piece of the cloth (HaloExchange.h): rows
+  // [ownedRowFirst, ownedRowLast) of this grid are this process's own, the
+  // others a halo copied from the neighbouring ranks, whose forces miss
+  // neighbours; the summaries (ForceSummary, contact counts) are taken over the
+  // owned rows alone. ownedRowLast 0: every row is owned (one process).
+  int ownedRowFirst = 0;
+  int ownedRowLast = 0;
+
+  int firstOwnedRow() const { return ownedRowLast > 0 ? ownedRowFirst : 0; }
+  int endOwnedRow() const { return ownedRowLast > 0 ? ownedRowLast : grid.ny; }
+  /// The owned particles are [ownedBegin(), ownedEnd()) (rows are contiguous).
+  std::size_t ownedBegin() const { return grid.index(firstOwnedRow(), 0); }
+  std::size_t ownedEnd() const { return grid.index(endOwnedRow(), 0); }
+
   std::size_t size() const { return grid.size(); }
   bool isPresent(std::size_t p) const { return present.empty() || present[p] != 0; }
   /// True when the yarn segment between grid neighbours p and q exists.

@@ -9,6 +9,7 @@ add_executable(ClothCoreTests
   TestCantilever.cxx
   TestCheckpoint.cxx
   TestClothGrid.cxx
+  TestDistributedCloth.cxx
   TestDrape.cxx
   TestFabricTable.cxx
   TestForceAssembly.cxx
