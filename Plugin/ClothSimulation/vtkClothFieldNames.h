@@ -42,6 +42,11 @@ constexpr const char* ArealDensityUsed = "ArealDensityUsed";
 constexpr const char* ContactCount = "ContactCount";
 constexpr const char* MinObstacleDistance = "MinObstacleDistance";
 constexpr const char* SelfContactPairs = "SelfContactPairs";
+// The ranks the cloth's rows were split across (1: each rank computed the
+// whole cloth), and the most bytes of halo rows any of them has sent since the
+// run started (0 on one rank).
+constexpr const char* ComputingRanks = "ComputingRanks";
+constexpr const char* HaloBytesSent = "HaloBytesSent";
 
 // Field data: the instruments' readings.
 constexpr const char* FlatnessDeviation = "FlatnessDeviation";

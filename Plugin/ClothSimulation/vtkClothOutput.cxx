@@ -8,9 +8,11 @@
 #include "CusickInstrument.h"
 #include "DrapeScene.h"
 #include "FlatnessInstrument.h"
+#include "HaloExchange.h"
 #include "KesInstrument.h"
 #include "KesLoopFit.h"
 #include "Parameterization.h"
+#include "RowPartition.h"
 #include "Simulation.h"
 #include "vtkClothFieldNames.h"
 #include "vtkClothSimulation.h"
@@ -234,7 +236,7 @@ void fillClothOutput(const ClothState& s, const ForceField& f, const ForceSummar
   addSceneReadings(s, model, scene, fd);
 }
 
-void addContactReport(const Simulation& sim, const SceneParameters& scene, vtkPolyData* output)
+void addContactReport(const Simulation& sim, const SceneParameters& scene, vtkPolyData* output, HaloExchange* halo)
 {
   const ClothState& s = sim.state();
   const ContactField& contacts = sim.contacts();
@@ -249,7 +251,10 @@ void addContactReport(const Simulation& sim, const SceneParameters& scene, vtkPo
   {
     const std::vector<double> distance = obstacleDistances(s, sim.obstacles());
     output->GetPointData()->AddArray(particleArray<vtkDoubleArray>(fields::ObstacleDistance, distance));
-    addScalar(fd, fields::MinObstacleDistance, smallestFreeDistance(s, distance));
+    // A rank's rows with their halo: the halo's particles are others', so
+    // the smallest over the ranks is the whole cloth's.
+    const double smallest = smallestFreeDistance(s, distance);
+    addScalar(fd, fields::MinObstacleDistance, halo ? -halo->maximum(-smallest) : smallest);
   }
   if (sim.model().contact.selfCollision)
   {
@@ -263,6 +268,12 @@ void addContactReport(const Simulation& sim, const SceneParameters& scene, vtkPo
     addScalar(fd, fields::ProjectedArea, drape.projectedArea);
     addScalar(fd, fields::DrapeRmsSpeed, overhangRmsSpeed(sim.summary().kineticEnergy, overhangMass(s)));
   }
+}
+
+void addDistributionReport(HaloExchange* halo, vtkFieldData* fd)
+{
+  addScalar(fd, fields::ComputingRanks, halo ? halo->ranks() : 1);
+  addScalar(fd, fields::HaloBytesSent, halo ? halo->maximum(static_cast<double>(halo->traffic().bytesSent)) : 0.0);
 }
 
 void addIntegratorReport(const Simulation& sim, vtkFieldData* fd)
@@ -326,38 +337,36 @@ void addLoopFitReport(const KesLoopFit& fit, vtkFieldData* fd)
   addScalar(fd, fields::LoopFitMaxError, fit.maxError);
 }
 
-void cellRowBand(int piece, int pieces, int ny, int& first, int& last)
-{
-  const long long rows = std::max(ny - 1, 0);
-  first = static_cast<int>(rows * piece / pieces);
-  last = static_cast<int>(rows * (piece + 1) / pieces);
-}
-
-void keepGridPiece(vtkPolyData* output, int nx, int ny, const OutputPiece& request)
+bool keepGridPiece(vtkPolyData* output, int nx, int ny, const OutputPiece& request, int firstRow)
 {
   if (request.pieces <= 1 || !output->GetPoints())
   {
-    return;
+    return true;
   }
-  int first = 0;
-  int last = 0;
-  cellRowBand(request.piece, request.pieces, ny, first, last);
-  const bool empty = first >= last;
+  const RowRange band = cellRowBand(request.piece, request.pieces, ny);
+  const int first = band.first;
+  const int last = band.last;
+  const bool empty = band.empty();
   const int ghosts = std::max(request.ghostLevels, 0);
   // The rows of cells output (the band and its ghosts), and the rows of
   // points they touch; an empty band outputs no ghosts either.
   const int cellLo = empty ? 0 : std::max(first - ghosts, 0);
   const int cellHi = empty ? 0 : std::min(last + ghosts, ny - 1);
-  const int rowLo = cellLo;
-  const int rowHi = empty ? 0 : cellHi + 1;
-  // The rows of points this piece owns: the last band also owns the top row,
-  // which starts no row of cells.
-  const int ownLo = first;
-  const int ownHi = last == ny - 1 ? ny : last;
+  const int rowLo = empty ? firstRow : cellLo;
+  const int rowHi = empty ? firstRow : cellHi + 1;
+  const vtkIdType rowsHeld = output->GetNumberOfPoints() / std::max(nx, 1);
+  if (rowLo < firstRow || rowHi > firstRow + rowsHeld)
+  {
+    return false;
+  }
+  const RowRange own = ownedPointRows(request.piece, request.pieces, ny);
+  const int ownLo = own.first;
+  const int ownHi = own.last;
 
   vtkNew<vtkPolyData> piece;
   piece->GetFieldData()->ShallowCopy(output->GetFieldData());
-  const vtkIdType firstPoint = static_cast<vtkIdType>(rowLo) * nx;
+  // The output's own numbering starts at firstRow.
+  const vtkIdType firstPoint = static_cast<vtkIdType>(rowLo - firstRow) * nx;
   const vtkIdType pointCount = static_cast<vtkIdType>(rowHi - rowLo) * nx;
   vtkNew<vtkPoints> points;
   points->SetDataType(output->GetPoints()->GetDataType());
@@ -385,7 +394,7 @@ void keepGridPiece(vtkPolyData* output, int nx, int ny, const OutputPiece& reque
     const vtkIdType* ids = nullptr;
     cells->GetCurrentCell(count, ids);
     // A grid cell starts at its lowest-numbered corner, on its lower row.
-    const int row = static_cast<int>(*std::min_element(ids, ids + count) / nx);
+    const int row = firstRow + static_cast<int>(*std::min_element(ids, ids + count) / nx);
     if (row < cellLo || row >= cellHi)
     {
       continue;
@@ -412,6 +421,7 @@ void keepGridPiece(vtkPolyData* output, int nx, int ny, const OutputPiece& reque
   vtkUnsignedCharArray* cellGhost = piece->AllocateCellGhostArray();
   std::copy(cellGhosts.begin(), cellGhosts.end(), cellGhost->GetPointer(0));
   output->ShallowCopy(piece);
+  return true;
 }
 
 } // namespace cloth

@@ -19,6 +19,7 @@ struct SceneParameters;
 struct KesLoopFit;
 class KesInstrument;
 class Simulation;
+class HaloExchange;
 
 /// The cloth as a quad mesh with its per-particle and global results, and the
 /// readings of `scene` (a vtkClothSimulation::SceneType) that it has, in
@@ -27,8 +28,14 @@ void fillClothOutput(const ClothState& s, const ForceField& f, const ForceSummar
   const ModelParameters& model, int scene, vtkPolyData* output);
 
 /// Contacts with the obstacles and with the cloth itself, and the drape test's
-/// readings.
-void addContactReport(const Simulation& sim, const SceneParameters& scene, vtkPolyData* output);
+/// readings. With a halo (a distributed run, the simulation this rank's rows
+/// of it), the smallest obstacle distance is the whole cloth's.
+void addContactReport(
+  const Simulation& sim, const SceneParameters& scene, vtkPolyData* output, HaloExchange* halo = nullptr);
+
+/// How many ranks computed the cloth (ComputingRanks) and the halo bytes the
+/// busiest sent (HaloBytesSent): 1 and 0 without a halo.
+void addDistributionReport(HaloExchange* halo, vtkFieldData* fd);
 
 /// The integrator in use and the implicit steps' solves (zeros for the
 /// explicit methods) as field data.
@@ -51,23 +58,21 @@ struct OutputPiece
   int ghostLevels = 0;
 };
 
-/// The rows of grid cells [first, last) that piece `piece` of `pieces` owns
-/// on a grid of `ny` rows of particles: the ny - 1 rows of cells in
-/// contiguous bands as even as integers allow, in piece order; empty bands
-/// (first == last) when there are more pieces than rows of cells.
-void cellRowBand(int piece, int pieces, int ny, int& first, int& last);
-
-/// Cuts `output`, the whole cloth on a grid of nx x ny particles as
-/// fillClothOutput makes it (one point per particle in grid order, quads
-/// only), down to `piece` when the request has more than one: the cells of
-/// its band of rows (cellRowBand), ghostLevels rows of cells more on either
-/// side marked vtkDataSetAttributes::DUPLICATECELL, and every particle of the
-/// rows of points those cells touch (with the unconnected ones of a cut
-/// specimen). Each point belongs to the piece whose band holds the row of
-/// cells it starts (the last band also holds the top row): elsewhere it is
+/// Cuts `output` down to `piece` when the request has more than one.
+/// `output` is the cloth as fillClothOutput makes it (one point per particle
+/// in grid order, quads only) on rows [firstRow, firstRow + its rows) of a
+/// grid of nx x ny particles: the whole cloth (firstRow 0), or the rows a rank
+/// of a distributed run holds (HaloExchange.h), which must include the piece
+/// and its ghosts. The piece is the cells of its band of rows (cellRowBand,
+/// RowPartition.h), ghostLevels rows of cells more on either side marked
+/// vtkDataSetAttributes::DUPLICATECELL, and every particle of the rows of
+/// points those cells touch (with the unconnected ones of a cut specimen).
+/// Each point belongs to the piece whose band holds the row of cells it starts
+/// (the last band also holds the top row, ownedPointRows): elsewhere it is
 /// marked DUPLICATEPOINT, so the points no piece marks are every particle
 /// exactly once. The field data stays whole. A single piece is left as it is.
-void keepGridPiece(vtkPolyData* output, int nx, int ny, const OutputPiece& piece);
+/// False, with `output` unchanged, when it does not hold the piece's rows.
+bool keepGridPiece(vtkPolyData* output, int nx, int ny, const OutputPiece& piece, int firstRow = 0);
 
 } // namespace cloth
 

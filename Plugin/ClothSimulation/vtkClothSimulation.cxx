@@ -3,8 +3,9 @@
 // (advancing forward, rebuilding on a step back in time or a property change), and
 // converts the state into a vtkPolyData (vtkClothOutput), following the Obstacles
 // input in time (vtkClothObstacleTracker). In a parallel pipeline every rank
-// runs the whole simulation and outputs its piece of the cloth (README,
-// "Parallel runs").
+// outputs its piece of the cloth, having run the whole simulation or, where
+// the run can be split, its piece's rows with a halo (vtkClothDistribution.h;
+// README, "Parallel runs").
 #include "vtkClothSimulation.h"
 
 #include "Checkpoint.h"
@@ -12,6 +13,7 @@
 #include "KesLoopFit.h"
 #include "OutputTimes.h"
 #include "Simulation.h"
+#include "vtkClothDistribution.h"
 #include "vtkClothFieldNames.h"
 #include "vtkClothObstacleOutput.h"
 #include "vtkClothObstacleTracker.h"
@@ -23,6 +25,7 @@
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
@@ -40,6 +43,10 @@
 struct vtkClothSimulation::vtkInternals
 {
   std::unique_ptr<cloth::Simulation> Simulation;
+  // A distributed Simulation's halo (null: replicated), and the distribution
+  // it was built for.
+  std::shared_ptr<cloth::HaloExchange> Halo;
+  cloth::ClothDistribution Distribution;
   std::unique_ptr<cloth::KesInstrument> KesTest; // the KES scenes instead
   std::optional<cloth::KesLoopFit> LoopFit; // a .csv MaterialFile's fit
   vtkTimeStamp BuildTime; // when Simulation or KesTest was built from the properties
@@ -249,19 +256,33 @@ cloth::OutputPiece requestedPiece(vtkInformationVector* outputVector, int port)
 }
 } // namespace
 
-bool vtkClothSimulation::NeedsRebuild(double time)
+bool vtkClothSimulation::NeedsRebuild(double time, const cloth::ClothDistribution& distribution)
 {
   const vtkInternals& internals = *this->Internals;
   return !internals.Simulation || this->GetMTime() > internals.BuildTime ||
-    internals.InputsChanged > internals.BuildTime || time < internals.Simulation->state().time;
+    internals.InputsChanged > internals.BuildTime || time < internals.Simulation->state().time ||
+    distribution != internals.Distribution;
+}
+
+cloth::ClothDistribution vtkClothSimulation::ChooseDistribution(vtkInformationVector* outputVector)
+{
+  cloth::DistributionInputs inputs;
+  inputs.scene = this->Scene;
+  inputs.integrator = this->Integrator;
+  inputs.selfCollision = this->SelfCollision != 0;
+  inputs.rows = this->Resolution[1];
+  inputs.checkpoints = (this->ResumeFrom && *this->ResumeFrom) ||
+    (this->CheckpointInterval > 0.0 && this->CheckpointFile && *this->CheckpointFile);
+  return cloth::chooseDistribution(
+    requestedPiece(outputVector, 0), inputs, vtkMultiProcessController::GetGlobalController());
 }
 
 int vtkClothSimulation::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // Every rank simulates the whole cloth, so each needs the whole of every
-  // obstacle: the piece asked of this source is not passed upstream (a
-  // Sphere source would give each rank a part of the sphere to collide with).
+  // Every rank simulates the whole cloth or its rows of it, colliding with
+  // the whole of every obstacle: the piece asked of this source is not passed
+  // upstream (a Sphere source would give each rank a part of the sphere).
   const int connections = inputVector[0]->GetNumberOfInformationObjects();
   for (int c = 0; c < connections; ++c)
   {
@@ -280,7 +301,7 @@ int vtkClothSimulation::RequestUpdateExtent(
   }
   time = std::max(this->Internals->StartTime, std::min(time, this->Duration));
   double fetch = time;
-  if (this->NeedsRebuild(time))
+  if (this->NeedsRebuild(time, this->ChooseDistribution(outputVector)))
   {
     fetch = this->Internals->StartTime;
   }
@@ -338,29 +359,36 @@ int vtkClothSimulation::RequestData(
   vtkInformationVector* obstacleInputs = inputVector[0];
   const bool withObstacles = obstacleInputs->GetNumberOfInformationObjects() > 0;
   const double target = withObstacles ? std::min(time, this->Internals->Obstacles.GetFetchTime()) : time;
-  if (!this->PrepareSimulation(target, withObstacles ? obstacleInputs : nullptr) ||
+  if (!this->PrepareSimulation(target, withObstacles ? obstacleInputs : nullptr, this->ChooseDistribution(outputVector)) ||
     !this->AdvanceWithCheckpoints(target))
   {
     return 0;
   }
   const cloth::Simulation& sim = *this->Internals->Simulation;
+  cloth::HaloExchange* halo = this->Internals->Halo.get();
   vtkPolyData* output = vtkPolyData::GetData(outputVector->GetInformationObject(0));
+  // Distributed, the state is this rank's rows (owned and halo, all up to
+  // date): the output is cut from them.
   cloth::fillClothOutput(sim.state(), sim.forces(), sim.summary(), sim.model(), this->Scene, output);
-  cloth::addContactReport(sim, cloth::sceneParameters(this), output);
+  cloth::addContactReport(sim, cloth::sceneParameters(this), output, halo);
   cloth::addIntegratorReport(sim, output->GetFieldData());
+  cloth::addDistributionReport(halo, output->GetFieldData());
   this->Internals->DrawSceneObstacles(vtkPolyData::GetData(outputVector->GetInformationObject(2)));
   if (target < time)
   {
     request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
   }
-  this->FinishOutputs(sim.state().time, sim.state().grid, outputVector);
+  cloth::ClothGrid whole = sim.state().grid;
+  whole.ny = halo ? halo->piece().ny : whole.ny;
+  this->FinishOutputs(sim.state().time, whole, halo ? halo->piece().local.first : 0, outputVector);
   return 1;
 }
 
-bool vtkClothSimulation::PrepareSimulation(double target, vtkInformationVector* obstacleInputs)
+bool vtkClothSimulation::PrepareSimulation(
+  double target, vtkInformationVector* obstacleInputs, const cloth::ClothDistribution& distribution)
 {
   vtkInternals& internals = *this->Internals;
-  if (!this->NeedsRebuild(target))
+  if (!this->NeedsRebuild(target, distribution))
   {
     return !obstacleInputs || this->UpdateObstacles(*internals.Simulation, obstacleInputs, false, target);
   }
@@ -372,7 +400,9 @@ bool vtkClothSimulation::PrepareSimulation(double target, vtkInformationVector* 
     cloth::KesLoopFit fit; // points stays 0 unless a loop was fitted
     const cloth::ModelParameters model = cloth::modelParameters(this, &fit);
     const cloth::StepControl control = cloth::stepControl(this);
-    auto rebuilt = std::make_unique<cloth::Simulation>(scene, model, control);
+    std::shared_ptr<cloth::HaloExchange> halo = cloth::makeHaloExchange(
+      distribution, vtkMultiProcessController::GetGlobalController(), scene.nx, scene.ny);
+    auto rebuilt = std::make_unique<cloth::Simulation>(scene, model, control, halo);
     if (this->ResumeFrom && *this->ResumeFrom)
     {
       cloth::resumeFromCheckpoint(this->ResumeFrom, *rebuilt, cloth::checkpointConfiguration(this));
@@ -383,6 +413,8 @@ bool vtkClothSimulation::PrepareSimulation(double target, vtkInformationVector* 
     }
     internals.LastCheckpoint = rebuilt->state().time;
     internals.Simulation = std::move(rebuilt);
+    internals.Halo = std::move(halo);
+    internals.Distribution = distribution;
     internals.KesTest.reset();
     internals.Rebuilt(fit);
   }
@@ -456,7 +488,8 @@ bool vtkClothSimulation::AdvanceWithCheckpoints(double target)
   return this->AdvanceSimulation(target);
 }
 
-void vtkClothSimulation::FinishOutputs(double time, const cloth::ClothGrid& grid, vtkInformationVector* outputVector)
+void vtkClothSimulation::FinishOutputs(
+  double time, const cloth::ClothGrid& grid, int firstRow, vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector->GetInformationObject(0));
   vtkTable* loop = vtkTable::GetData(outputVector->GetInformationObject(1));
@@ -467,7 +500,14 @@ void vtkClothSimulation::FinishOutputs(double time, const cloth::ClothGrid& grid
   }
   // The cloth's field data is whole on every piece; the loop and the scene's
   // obstacles, one of each for the whole cloth, are output by piece 0 only.
-  cloth::keepGridPiece(output, grid.nx, grid.ny, requestedPiece(outputVector, 0));
+  const cloth::OutputPiece piece = requestedPiece(outputVector, 0);
+  if (!cloth::keepGridPiece(output, grid.nx, grid.ny, piece, firstRow))
+  {
+    // A distributed run holds its piece's rows, ghosts included, by design.
+    vtkErrorMacro(<< "piece " << piece.piece << " of " << piece.pieces << " with " << piece.ghostLevels
+                  << " ghost levels is not within the rows this rank simulated");
+    output->Initialize();
+  }
   if (requestedPiece(outputVector, 1).piece > 0)
   {
     loop->Initialize();
@@ -514,7 +554,7 @@ bool vtkClothSimulation::RunKesTest(double time, vtkInformationVector* outputVec
   cloth::fillKesOutput(test, output, loop);
   // The specimen has no clock of its own: its time is the point of the cycle.
   vtkDoubleArray::SafeDownCast(output->GetFieldData()->GetArray(cloth::fields::SimulationTime))->SetValue(0, time);
-  this->FinishOutputs(time, test.state().grid, outputVector); // the instrument's clamps are not drawn
+  this->FinishOutputs(time, test.state().grid, 0, outputVector); // the instrument's clamps are not drawn
   return true;
 }
 

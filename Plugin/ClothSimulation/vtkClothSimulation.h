@@ -66,6 +66,7 @@ namespace cloth
 {
 class Simulation;
 struct ClothGrid;
+struct ClothDistribution;
 }
 
 class VTKCLOTHSIMULATION_EXPORT vtkClothSimulation : public vtkPolyDataAlgorithm
@@ -473,17 +474,22 @@ private:
 
   /// Duration and OutputInterval valid (OutputTimes.h); an error otherwise.
   bool CheckTimeProperties();
-  /// True when the cached simulation must be rebuilt from t = 0 to give `time`.
-  bool NeedsRebuild(double time);
+  /// True when the cached simulation must be rebuilt from t = 0 to give
+  /// `time` the way `distribution` says.
+  bool NeedsRebuild(double time, const cloth::ClothDistribution& distribution);
+  /// Replicated or distributed for the piece this rank is asked for
+  /// (vtkClothDistribution.h).
+  cloth::ClothDistribution ChooseDistribution(vtkInformationVector* outputVector);
   /// The obstacles on the input (at `time`, s, the time it was updated to)
   /// into `sim` (vtkClothObstacleTracker::Update), its errors and warnings
   /// reported by this source; false after an error.
   bool UpdateObstacles(cloth::Simulation& sim, vtkInformationVector* inputs, bool fresh, double time);
-  /// RequestData's steps. Rebuilds the simulation when NeedsRebuild(target)
-  /// says so, else updates its obstacles; `obstacleInputs` is null without
-  /// obstacles. False after an error (a failed rebuild leaves the cached
-  /// simulation as it was).
-  bool PrepareSimulation(double target, vtkInformationVector* obstacleInputs);
+  /// RequestData's steps. Rebuilds the simulation when NeedsRebuild(target,
+  /// distribution) says so, else updates its obstacles; `obstacleInputs` is
+  /// null without obstacles. False after an error (a failed rebuild leaves the
+  /// cached simulation as it was).
+  bool PrepareSimulation(
+    double target, vtkInformationVector* obstacleInputs, const cloth::ClothDistribution& distribution);
   /// Advances the simulation to `target`, s, counting the steps in
   /// StepsComputed; false after an error.
   bool AdvanceSimulation(double target);
@@ -498,9 +504,11 @@ private:
   /// test of a KES scene into the outputs; false after an error.
   bool RunKesTest(double time, vtkInformationVector* outputVector);
   /// The field data of a .csv MaterialFile's fit, when one was used; the
-  /// piece of the cloth on `grid` asked of each output (the loop and the
-  /// scene's obstacles on piece 0 only); the time of every output, s.
-  void FinishOutputs(double time, const cloth::ClothGrid& grid, vtkInformationVector* outputVector);
+  /// piece of the cloth on `grid` (the whole cloth's) asked of each output
+  /// (the loop and the scene's obstacles on piece 0 only), from an output of
+  /// the grid's rows from firstRow on (keepGridPiece); the time of every
+  /// output, s.
+  void FinishOutputs(double time, const cloth::ClothGrid& grid, int firstRow, vtkInformationVector* outputVector);
 
   struct vtkInternals;
   vtkInternals* Internals;

@@ -41,6 +41,21 @@ set_tests_properties(Python.ClothPiecesMPI PROPERTIES LABELS "mpi"
   ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR};${CLOTH_MPI_ENVIRONMENT}"
   FIXTURES_REQUIRED cloth_pieces PROCESSORS 2 PASS_REGULAR_EXPRESSION "all checks passed")
 
+# The distributed cloth: the same checks with the explicit integrators, whose
+# rows the 2 ranks split between them (HaloExchange.h).
+set(distributed_dir "${CMAKE_BINARY_DIR}/Testing/Temporary/pieces-distributed")
+add_test(NAME Python.ClothDistributedReference
+  COMMAND "${PVPYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestClothPiecesMPI.py"
+    "${CLOTH_PLUGIN_LIBRARY}" reference "${distributed_dir}" distributed)
+set_tests_properties(Python.ClothDistributedReference PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}" FIXTURES_SETUP cloth_distributed)
+add_test(NAME Python.ClothDistributedMPI
+  COMMAND ${CLOTH_MPIEXEC} "${PVBATCH_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestClothPiecesMPI.py"
+    "${CLOTH_PLUGIN_LIBRARY}" check "${distributed_dir}" distributed)
+set_tests_properties(Python.ClothDistributedMPI PROPERTIES LABELS "mpi"
+  ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR};${CLOTH_MPI_ENVIRONMENT}"
+  FIXTURES_REQUIRED cloth_distributed PROCESSORS 2 PASS_REGULAR_EXPRESSION "all checks passed")
+
 # The distributed study: ten cases on one process and on 2 ranks, the same
 # table, a bad case reported in its row. A plain-Python driver (not pvpython,
 # which is an MPI singleton) launches both.

@@ -1,7 +1,7 @@
 """The source under MPI: pvbatch on 2 ranks outputs the cloth once.
 
-    pvpython TestClothPiecesMPI.py PLUGIN reference FOLDER        (one process)
-    mpiexec -n 2 pvbatch TestClothPiecesMPI.py PLUGIN check FOLDER
+    pvpython TestClothPiecesMPI.py PLUGIN reference FOLDER [distributed]       (one process)
+    mpiexec -n 2 pvbatch TestClothPiecesMPI.py PLUGIN check FOLDER [distributed]
 
 `reference` writes the whole cloth of each scene below, as one process computes
 it, to FOLDER/<scene>.vtp. `check` runs the same scenes through pvbatch's
@@ -14,7 +14,15 @@ DUPLICATEPOINT), in rank order, are the single-process run's particles, within
 1e-12 m. The scenes: the hanging cloth, and a sheet dropped on a Sphere source
 on the Obstacles input (which every rank must ask for whole, or each would
 drape over its own piece of the sphere). Testing/Plugin/TestClothPieces.cxx
-checks the pieces themselves in one process."""
+checks the pieces themselves in one process.
+
+With `distributed`, the scenes run with the explicit integrators, which split
+the cloth's rows across the ranks (each rank simulates its own rows and a halo,
+README "Parallel runs (MPI)"): the same checks, and the field data says that 2
+ranks computed the cloth (ComputingRanks; 1 in the single-process reference)
+and that halo rows were sent (HaloBytesSent), entries left out of the
+comparison with the reference. Otherwise every rank runs the whole simulation
+(the default implicit integrator), and says 1."""
 import os
 import sys
 
@@ -34,8 +42,26 @@ TOLERANCE = 1e-12  # m, and relative for the other arrays
 TIME = 0.2  # s
 
 
+DISTRIBUTED = len(sys.argv) == 5 and sys.argv[4] == "distributed"
+# The field entries that say how the cloth was computed, not what it is.
+HOW_COMPUTED = ("ComputingRanks", "HaloBytesSent")
+
+
 def scenes():
     """name -> the source, configured; the Sphere obstacle is created with it."""
+    if DISTRIBUTED:
+        yield "hanging-explicit-euler", lambda: ClothSimulation(
+            Obstacles=[], Scene="Hanging Cloth", Material="Custom", Resolution=[9, 13], Spacing=1.0 / 12,
+            Integrator="Explicit Euler", BiasBendingRatio=0.5, kBending=[0.2, 0.2], kShear=0.5, Duration=TIME,
+            OutputInterval=0.1)
+        yield "sheet-on-sphere-leapfrog", lambda: ClothSimulation(
+            Obstacles=[Sphere(Center=[0.0, 0.0, -0.16], Radius=0.15, ThetaResolution=24, PhiResolution=24)],
+            Scene="Horizontal Sheet", Material="Custom", Resolution=[11, 11], Spacing=0.04, ViscousDamping=3.0,
+            Integrator="Leapfrog", Duration=TIME, OutputInterval=0.1)
+        yield "sphere-drape-rk4", lambda: ClothSimulation(
+            Obstacles=[], Scene="Drape Over Sphere", Material="Custom", Resolution=[11, 11], Spacing=0.04,
+            ViscousDamping=3.0, Integrator="RK4", Duration=TIME, OutputInterval=0.1)
+        return
     yield "hanging", lambda: ClothSimulation(Obstacles=[], Scene="Hanging Cloth", Material="Custom",
                                              Resolution=[9, 13], Spacing=1.0 / 12, Duration=TIME,
                                              OutputInterval=0.1)
@@ -101,9 +127,18 @@ def check_scene(name, cloth, reference):
                      "%s: rank %d marks its ghost points and cells" % (name, rank))
     checks.check(same_fields(field_values(ranks[0]), field_values(ranks[1]), 0.0),
                  "%s: the same field data on both ranks" % name)
-    differ = sorted(k for k in ref_fields if not same_fields({k: ref_fields[k]}, {k: field_values(ranks[1]).get(k, ())},
-                                                             TOLERANCE))
-    checks.check(field_values(ranks[1]).keys() == ref_fields.keys() and not differ,
+    fields = field_values(ranks[1])
+    expected_ranks = 2 if DISTRIBUTED else 1
+    checks.check(fields.get("ComputingRanks") == (expected_ranks,) and ref_fields.get("ComputingRanks") == (1,),
+                 "%s: ComputingRanks %s on 2 ranks (expected %d), %s on one process"
+                 % (name, fields.get("ComputingRanks"), expected_ranks, ref_fields.get("ComputingRanks")))
+    checks.check((fields.get("HaloBytesSent", (0,))[0] > 0) == DISTRIBUTED,
+                 "%s: HaloBytesSent %s" % (name, fields.get("HaloBytesSent")))
+    for entry in HOW_COMPUTED:
+        fields.pop(entry, None)
+        ref_fields.pop(entry, None)
+    differ = sorted(k for k in ref_fields if not same_fields({k: ref_fields[k]}, {k: fields.get(k, ())}, TOLERANCE))
+    checks.check(fields.keys() == ref_fields.keys() and not differ,
                  "%s: the field data is the single-process run's (differ: %s)" % (name, ", ".join(differ)))
 
     # The pieces appended on rank 0, as servermanager.Fetch gathers them.
@@ -176,7 +211,8 @@ def check_ranks(folder):
         check_scene(name, cloth, reference)
 
 
-if len(sys.argv) != 4 or sys.argv[2] not in ("reference", "check"):
+if len(sys.argv) not in (4, 5) or sys.argv[2] not in ("reference", "check") or \
+        (len(sys.argv) == 5 and not DISTRIBUTED):
     sys.exit(__doc__)
 os.makedirs(sys.argv[3], exist_ok=True)
 (write_reference if sys.argv[2] == "reference" else check_ranks)(sys.argv[3])
