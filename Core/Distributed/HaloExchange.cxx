@@ -51,21 +51,24 @@ ClothState HaloExchange::localState(const ClothState& whole) const
   ClothState s;
   s.grid = whole.grid;
   s.grid.ny = Piece.local.count();
-  s.x = sliceParticles(whole.x, first, n);
-  s.y = sliceParticles(whole.y, first, n);
-  s.z = sliceParticles(whole.z, first, n);
-  s.vx = sliceParticles(whole.vx, first, n);
-  s.vy = sliceParticles(whole.vy, first, n);
-  s.vz = sliceParticles(whole.vz, first, n);
-  s.mass = sliceParticles(whole.mass, first, n);
-  s.pinned = sliceParticles(whole.pinned, first, n);
-  s.present = sliceParticles(whole.present, first, n);
-  s.weftBranch = sliceParticles(whole.weftBranch, first, n);
-  s.warpBranch = sliceParticles(whole.warpBranch, first, n);
-  s.weftCurvatureSeen = sliceParticles(whole.weftCurvatureSeen, first, n);
-  s.warpCurvatureSeen = sliceParticles(whole.warpCurvatureSeen, first, n);
-  s.quadrantBranch = sliceParticles(whole.quadrantBranch, first, n, 4);
-  s.quadrantAngleSeen = sliceParticles(whole.quadrantAngleSeen, first, n, 4);
+  // Every per-particle array of ClothState (the hysteresis ones hold one
+  // value per hinge centre, four per particle for the quadrants).
+  using Values = std::vector<double> ClothState::*;
+  using Flags = std::vector<std::uint8_t> ClothState::*;
+  for (Values v : { &ClothState::x, &ClothState::y, &ClothState::z, &ClothState::vx, &ClothState::vy, &ClothState::vz,
+         &ClothState::mass, &ClothState::weftBranch, &ClothState::warpBranch, &ClothState::weftCurvatureSeen,
+         &ClothState::warpCurvatureSeen })
+  {
+    s.*v = sliceParticles(whole.*v, first, n);
+  }
+  for (Values v : { &ClothState::quadrantBranch, &ClothState::quadrantAngleSeen })
+  {
+    s.*v = sliceParticles(whole.*v, first, n, 4);
+  }
+  for (Flags f : { &ClothState::pinned, &ClothState::present })
+  {
+    s.*f = sliceParticles(whole.*f, first, n);
+  }
   s.time = whole.time;
   s.stepCount = whole.stepCount;
   s.lastTimeStep = whole.lastTimeStep;
