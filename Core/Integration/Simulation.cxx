@@ -209,11 +209,11 @@ StartPlacement Simulation::setObstacles(const ObstacleSet& added)
   if (Halo)
   {
     // The halo's placement is its owner's (the same positions, moved alike):
-    // counted there alone. No particle moved: the deepest is +infinity.
+    // counted there alone. Where no particle moved, the deepest is +infinity.
+    const double deepestHere = placement.moved > 0 ? placement.deepest : std::numeric_limits<double>::infinity();
+    placement.deepest = -Halo->maximum(-deepestHere);
     placement.moved = Halo->countOwned(State, Contacts.contact);
     Contacts.contacts = placement.moved;
-    placement.deepest =
-      -Halo->maximum(Contacts.contacts > 0 ? -placement.deepest : -std::numeric_limits<double>::infinity());
   }
   if (placement.moved > 0)
   {

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <mutex>
 #include <string>
 
@@ -32,7 +33,8 @@ struct RunResult
   long long steps = 0;
   ForceSummary summary;
   int contacts = 0;
-  long long bytesSent = 0; // rank 0's halo traffic
+  StartPlacement placement; // of the obstacles added at the start
+  long long bytesSent = 0;  // rank 0's halo traffic
 };
 
 struct Case
@@ -41,7 +43,22 @@ struct Case
   ModelParameters model;
   StepControl control;
   std::vector<double> outputTimes; // s, advanced to in turn
+  // Obstacles added at the start (Simulation::setObstacles), made anew for
+  // each rank (their state is not shared between threads).
+  std::function<ObstacleSet()> addedObstacles;
 };
+
+/// The case's simulation at t = 0, on one process or with a halo, with the
+/// case's added obstacles and where placing them moved the cloth.
+Simulation startRun(const Case& c, StartPlacement& placement, std::shared_ptr<HaloExchange> halo = nullptr)
+{
+  Simulation sim(c.scene, c.model, c.control, std::move(halo));
+  if (c.addedObstacles)
+  {
+    placement = sim.setObstacles(c.addedObstacles());
+  }
+  return sim;
+}
 
 /// Cotton with every force term on: hysteresis of bending and shear (the
 /// preset's), the cells' twist, air with wind, viscous damping.
@@ -98,12 +115,12 @@ void copyMotion(const ClothState& s, const ForceField& f, std::size_t from, std:
 
 RunResult serialRun(const Case& c)
 {
-  Simulation sim(c.scene, c.model, c.control);
+  RunResult r;
+  Simulation sim = startRun(c, r.placement);
   for (double t : c.outputTimes)
   {
     sim.advanceTo(t);
   }
-  RunResult r;
   const std::size_t n = sim.state().size();
   for (auto* v : { &r.x, &r.y, &r.z, &r.vx, &r.vy, &r.vz, &r.fx, &r.strain })
   {
@@ -160,7 +177,8 @@ RunResult distributedRun(const Case& c, int ranks, const Wrap& wrap = {}, std::v
   std::mutex mutex;
   fixtures::runOnRanks(ranks, [&](std::shared_ptr<RankCommunicator> communicator) {
     auto halo = std::make_shared<HaloExchange>(communicator, c.scene.nx, c.scene.ny);
-    Simulation sim(c.scene, c.model, c.control, halo);
+    StartPlacement placement;
+    Simulation sim = startRun(c, placement, halo);
     for (double t : c.outputTimes)
     {
       sim.advanceTo(t);
@@ -182,6 +200,7 @@ RunResult distributedRun(const Case& c, int ranks, const Wrap& wrap = {}, std::v
     mine.summary = sim.summary();
     mine.contacts = sim.contacts().contacts;
     mine.bytesSent = halo->traffic().bytesSent;
+    mine.placement = placement;
   }, wrap);
   for (int r = 1; r < ranks; ++r)
   {
@@ -189,11 +208,14 @@ RunResult distributedRun(const Case& c, int ranks, const Wrap& wrap = {}, std::v
     EXPECT_EQ(other.time, perRank[0].time);
     EXPECT_EQ(other.steps, perRank[0].steps);
     expectSameSummary(perRank[0], other, "rank " + std::to_string(r) + " against rank 0");
+    EXPECT_EQ(other.placement.moved, perRank[0].placement.moved);
+    EXPECT_EQ(other.placement.deepest, perRank[0].placement.deepest);
   }
   whole.time = perRank[0].time;
   whole.steps = perRank[0].steps;
   whole.summary = perRank[0].summary;
   whole.contacts = perRank[0].contacts;
+  whole.placement = perRank[0].placement;
   whole.bytesSent = perRank[0].bytesSent;
   return whole;
 }
@@ -249,6 +271,8 @@ void expectBitIdenticalOnRanks(const Case& c)
     }
     EXPECT_EQ(split.time, serial.time) << ranks << " ranks";
     EXPECT_EQ(split.steps, serial.steps) << ranks << " ranks";
+    EXPECT_EQ(split.placement.moved, serial.placement.moved) << ranks << " ranks";
+    EXPECT_EQ(split.placement.deepest, serial.placement.deepest) << ranks << " ranks";
     expectSameSummary(serial, split, std::to_string(ranks) + " ranks against one process");
     if (ranks > 1)
     {
@@ -290,6 +314,29 @@ TEST_P(DistributedCloth, SphereDrapeIsBitIdenticalToOneProcess)
   const Case c = drapeCase(GetParam());
   ASSERT_GT(serialRun(c).contacts, 0) << "the sheet must touch the sphere by the end";
   expectBitIdenticalOnRanks(c);
+}
+
+TEST_P(DistributedCloth, ObstacleAddedUnderTheSheetIsPlacedAsOnOneProcess)
+{
+  // Spheres under the middle of a flat sheet, whose particles over them are
+  // moved out at the start on the middle rank's rows (of 3) alone: one pokes
+  // 5 cm through the sheet, one's top is 2 mm below it (within the 5 mm
+  // Thickness): the deepest is then outside, which the other ranks' "none
+  // here" must not replace.
+  for (const double top : { 0.05, -0.002 })
+  {
+    Case c = drapeCase(GetParam());
+    c.scene.kind = SceneKind::Sheet;
+    c.outputTimes = { 0.05 };
+    c.addedObstacles = [top] {
+      return ObstacleSet{ std::make_shared<SphereObstacle>(Vec3{ 0.0, 0.0, top - 0.15 }, 0.15) };
+    };
+    const RunResult serial = serialRun(c);
+    ASSERT_GT(serial.placement.moved, 0) << "top " << top;
+    ASSERT_EQ(serial.placement.deepest < 0.0, top > 0.0) << "top " << top;
+    SCOPED_TRACE("sphere top " + std::to_string(top) + " m");
+    expectBitIdenticalOnRanks(c);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Explicit, DistributedCloth,
