@@ -38,10 +38,13 @@
  * SelfContactPairs. Points outside a cut specimen (the Cusick disc) are in the
  * points but in no cell.
  *
- * Pieces (a parallel pipeline, pvbatch or pvserver under MPI): every rank
- * runs the same simulation (the Core's results do not depend on the thread
- * count or the process) against the whole of every obstacle (the piece asked
- * of this source is not passed upstream), and outputs the piece of the cloth
+ * Pieces (a parallel pipeline, pvbatch or pvserver under MPI): with an
+ * explicit integrator, where the run can be split (vtkClothDistribution.h),
+ * each rank simulates only its piece's rows with a halo of its neighbours'
+ * (field data ComputingRanks > 1); otherwise every rank runs the same whole
+ * simulation (the Core's results do not depend on the thread count or the
+ * process). Either way against the whole of every obstacle (the piece asked
+ * of this source is not passed upstream), and each outputs the piece of the cloth
  * it is asked for: a band of rows of grid cells (UPDATE_PIECE_NUMBER of
  * UPDATE_NUMBER_OF_PIECES) with UPDATE_NUMBER_OF_GHOST_LEVELS rows more on
  * either side marked as ghost cells, and the points of those rows, those
