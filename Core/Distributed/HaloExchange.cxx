@@ -172,17 +172,21 @@ bool HaloExchange::reduce(const ClothState& local, ForceSummary& summary, Contac
     return stopRequested;
   }
   const int contacts = ownedFlags(local, contactField.contact);
-  double maxima[] = { summary.omegaSquaredMax, summary.speedMax, summary.dampingRateMax, summary.strainMax,
-    summary.finite ? 0.0 : 1.0, stopRequested ? 1.0 : 0.0 };
-  Communicator->allReduceMax(maxima, 6);
+  // Every bound of the step (AdaptiveTimeStep.h) reads one of these: a
+  // maximum left out would let the ranks take different steps.
+  double maxima[] = { summary.omegaSquaredMax, summary.speedMax, summary.accelerationMax, summary.dampingRateMax,
+    summary.strainMax, summary.finite ? 0.0 : 1.0, stopRequested ? 1.0 : 0.0 };
+  constexpr int MaximaCount = static_cast<int>(sizeof maxima / sizeof maxima[0]);
+  Communicator->allReduceMax(maxima, MaximaCount);
   double sums[] = { summary.stretchEnergy, summary.bendingEnergy, summary.shearEnergy, summary.repulsionEnergy,
     summary.gravityEnergy, summary.kineticEnergy, static_cast<double>(contacts) };
   Communicator->allReduceSum(sums, 7);
   summary.omegaSquaredMax = maxima[0];
   summary.speedMax = maxima[1];
-  summary.dampingRateMax = maxima[2];
-  summary.strainMax = maxima[3];
-  summary.finite = maxima[4] == 0.0;
+  summary.accelerationMax = maxima[2];
+  summary.dampingRateMax = maxima[3];
+  summary.strainMax = maxima[4];
+  summary.finite = maxima[5] == 0.0;
   summary.stretchEnergy = sums[0];
   summary.bendingEnergy = sums[1];
   summary.shearEnergy = sums[2];
@@ -190,7 +194,7 @@ bool HaloExchange::reduce(const ClothState& local, ForceSummary& summary, Contac
   summary.gravityEnergy = sums[4];
   summary.kineticEnergy = sums[5];
   contactField.contacts = static_cast<int>(sums[6]);
-  return maxima[5] != 0.0;
+  return maxima[6] != 0.0;
 }
 
 int HaloExchange::countOwned(const ClothState& local, const std::vector<std::uint8_t>& flags)

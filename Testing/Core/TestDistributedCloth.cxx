@@ -140,6 +140,7 @@ void expectSameSummary(const RunResult& a, const RunResult& b, const std::string
 {
   EXPECT_EQ(a.summary.omegaSquaredMax, b.summary.omegaSquaredMax) << what;
   EXPECT_EQ(a.summary.speedMax, b.summary.speedMax) << what;
+  EXPECT_EQ(a.summary.accelerationMax, b.summary.accelerationMax) << what;
   EXPECT_EQ(a.summary.dampingRateMax, b.summary.dampingRateMax) << what;
   EXPECT_EQ(a.summary.strainMax, b.summary.strainMax) << what;
   EXPECT_EQ(a.summary.finite, b.summary.finite) << what;
