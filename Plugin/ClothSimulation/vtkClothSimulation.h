@@ -38,10 +38,13 @@
  * SelfContactPairs. Points outside a cut specimen (the Cusick disc) are in the
  * points but in no cell.
  *
- * Pieces (a parallel pipeline, pvbatch or pvserver under MPI): every rank
- * runs the same simulation (the Core's results do not depend on the thread
- * count or the process) against the whole of every obstacle (the piece asked
- * of this source is not passed upstream), and outputs the piece of the cloth
+ * Pieces (a parallel pipeline, pvbatch or pvserver under MPI): with an
+ * explicit integrator, where the run can be split (vtkClothDistribution.h),
+ * each rank simulates only its piece's rows with a halo of its neighbours'
+ * (field data ComputingRanks > 1); otherwise every rank runs the same whole
+ * simulation (the Core's results do not depend on the thread count or the
+ * process). Either way against the whole of every obstacle (the piece asked
+ * of this source is not passed upstream), and each outputs the piece of the cloth
  * it is asked for: a band of rows of grid cells (UPDATE_PIECE_NUMBER of
  * UPDATE_NUMBER_OF_PIECES) with UPDATE_NUMBER_OF_GHOST_LEVELS rows more on
  * either side marked as ghost cells, and the points of those rows, those
@@ -66,6 +69,7 @@ namespace cloth
 {
 class Simulation;
 struct ClothGrid;
+struct ClothDistribution;
 }
 
 class VTKCLOTHSIMULATION_EXPORT vtkClothSimulation : public vtkPolyDataAlgorithm
@@ -473,17 +477,22 @@ private:
 
   /// Duration and OutputInterval valid (OutputTimes.h); an error otherwise.
   bool CheckTimeProperties();
-  /// True when the cached simulation must be rebuilt from t = 0 to give `time`.
-  bool NeedsRebuild(double time);
+  /// True when the cached simulation must be rebuilt from t = 0 to give
+  /// `time` the way `distribution` says.
+  bool NeedsRebuild(double time, const cloth::ClothDistribution& distribution);
+  /// Replicated or distributed for the piece this rank is asked for
+  /// (vtkClothDistribution.h).
+  cloth::ClothDistribution ChooseDistribution(vtkInformationVector* outputVector);
   /// The obstacles on the input (at `time`, s, the time it was updated to)
   /// into `sim` (vtkClothObstacleTracker::Update), its errors and warnings
   /// reported by this source; false after an error.
   bool UpdateObstacles(cloth::Simulation& sim, vtkInformationVector* inputs, bool fresh, double time);
-  /// RequestData's steps. Rebuilds the simulation when NeedsRebuild(target)
-  /// says so, else updates its obstacles; `obstacleInputs` is null without
-  /// obstacles. False after an error (a failed rebuild leaves the cached
-  /// simulation as it was).
-  bool PrepareSimulation(double target, vtkInformationVector* obstacleInputs);
+  /// RequestData's steps. Rebuilds the simulation when NeedsRebuild(target,
+  /// distribution) says so, else updates its obstacles; `obstacleInputs` is
+  /// null without obstacles. False after an error (a failed rebuild leaves the
+  /// cached simulation as it was).
+  bool PrepareSimulation(
+    double target, vtkInformationVector* obstacleInputs, const cloth::ClothDistribution& distribution);
   /// Advances the simulation to `target`, s, counting the steps in
   /// StepsComputed; false after an error.
   bool AdvanceSimulation(double target);
@@ -498,9 +507,11 @@ private:
   /// test of a KES scene into the outputs; false after an error.
   bool RunKesTest(double time, vtkInformationVector* outputVector);
   /// The field data of a .csv MaterialFile's fit, when one was used; the
-  /// piece of the cloth on `grid` asked of each output (the loop and the
-  /// scene's obstacles on piece 0 only); the time of every output, s.
-  void FinishOutputs(double time, const cloth::ClothGrid& grid, vtkInformationVector* outputVector);
+  /// piece of the cloth on `grid` (the whole cloth's) asked of each output
+  /// (the loop and the scene's obstacles on piece 0 only), from an output of
+  /// the grid's rows from firstRow on (keepGridPiece); the time of every
+  /// output, s.
+  void FinishOutputs(double time, const cloth::ClothGrid& grid, int firstRow, vtkInformationVector* outputVector);
 
   struct vtkInternals;
   vtkInternals* Internals;
