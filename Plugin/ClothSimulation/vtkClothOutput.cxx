@@ -347,34 +347,12 @@ void addLoopFitReport(const KesLoopFit& fit, vtkFieldData* fd)
   addScalar(fd, fields::LoopFitMaxError, fit.maxError);
 }
 
-bool keepGridPiece(vtkPolyData* output, int nx, int ny, const OutputPiece& request, int firstRow)
+namespace
 {
-  if (request.pieces <= 1 || !output->GetPoints())
-  {
-    return true;
-  }
-  const RowRange band = cellRowBand(request.piece, request.pieces, ny);
-  const int first = band.first;
-  const int last = band.last;
-  const bool empty = band.empty();
-  const int ghosts = std::max(request.ghostLevels, 0);
-  // The rows of cells output (the band and its ghosts), and the rows of
-  // points they touch; an empty band outputs no ghosts either.
-  const int cellLo = empty ? 0 : std::max(first - ghosts, 0);
-  const int cellHi = empty ? 0 : std::min(last + ghosts, ny - 1);
-  const int rowLo = empty ? firstRow : cellLo;
-  const int rowHi = empty ? firstRow : cellHi + 1;
-  const vtkIdType rowsHeld = output->GetNumberOfPoints() / std::max(nx, 1);
-  if (rowLo < firstRow || rowHi > firstRow + rowsHeld)
-  {
-    return false;
-  }
-  const RowRange own = ownedPointRows(request.piece, request.pieces, ny);
-  const int ownLo = own.first;
-  const int ownHi = own.last;
-
-  vtkNew<vtkPolyData> piece;
-  piece->GetFieldData()->ShallowCopy(output->GetFieldData());
+/// The rows of points [rowLo, rowHi) of `output` (numbered from firstRow),
+/// with every point array, into `piece`; the index of its first point.
+vtkIdType copyPointRows(vtkPolyData* output, vtkPolyData* piece, int nx, int rowLo, int rowHi, int firstRow)
+{
   // The output's own numbering starts at firstRow.
   const vtkIdType firstPoint = static_cast<vtkIdType>(rowLo - firstRow) * nx;
   const vtkIdType pointCount = static_cast<vtkIdType>(rowHi - rowLo) * nx;
@@ -390,7 +368,15 @@ bool keepGridPiece(vtkPolyData* output, int nx, int ny, const OutputPiece& reque
   {
     pd->CopyData(output->GetPointData(), 0, pointCount, firstPoint);
   }
+  return firstPoint;
+}
 
+/// The cells of `output` on the rows [cellLo, cellHi), renumbered from
+/// firstPoint, with every cell array, into `piece`; those outside the band
+/// [first, last) marked as ghosts.
+void copyCellRows(vtkPolyData* output, vtkPolyData* piece, int nx, int firstRow, vtkIdType firstPoint, int cellLo,
+  int cellHi, int first, int last)
+{
   vtkNew<vtkCellArray> polys;
   vtkCellData* cd = piece->GetCellData();
   cd->CopyAllocate(output->GetCellData());
@@ -418,7 +404,14 @@ bool keepGridPiece(vtkPolyData* output, int nx, int ny, const OutputPiece& reque
     cellGhosts.push_back(row < first || row >= last ? vtkDataSetAttributes::DUPLICATECELL : 0);
   }
   piece->SetPolys(polys);
+  vtkUnsignedCharArray* cellGhost = piece->AllocateCellGhostArray();
+  std::copy(cellGhosts.begin(), cellGhosts.end(), cellGhost->GetPointer(0));
+}
 
+/// The points of rows outside [ownLo, ownHi) of the piece's rows [rowLo,
+/// rowHi) marked as ghosts: another piece owns them.
+void markPointGhosts(vtkPolyData* piece, int nx, int rowLo, int rowHi, int ownLo, int ownHi)
+{
   vtkUnsignedCharArray* pointGhost = piece->AllocatePointGhostArray();
   for (int row = rowLo; row < rowHi; ++row)
   {
@@ -428,8 +421,36 @@ bool keepGridPiece(vtkPolyData* output, int nx, int ny, const OutputPiece& reque
       pointGhost->SetValue(static_cast<vtkIdType>(row - rowLo) * nx + j, flag);
     }
   }
-  vtkUnsignedCharArray* cellGhost = piece->AllocateCellGhostArray();
-  std::copy(cellGhosts.begin(), cellGhosts.end(), cellGhost->GetPointer(0));
+}
+} // namespace
+
+bool keepGridPiece(vtkPolyData* output, int nx, int ny, const OutputPiece& request, int firstRow)
+{
+  if (request.pieces <= 1 || !output->GetPoints())
+  {
+    return true;
+  }
+  const RowRange band = cellRowBand(request.piece, request.pieces, ny);
+  const bool empty = band.empty();
+  const int ghosts = std::max(request.ghostLevels, 0);
+  // The rows of cells output (the band and its ghosts), and the rows of
+  // points they touch; an empty band outputs no ghosts either.
+  const int cellLo = empty ? 0 : std::max(band.first - ghosts, 0);
+  const int cellHi = empty ? 0 : std::min(band.last + ghosts, ny - 1);
+  const int rowLo = empty ? firstRow : cellLo;
+  const int rowHi = empty ? firstRow : cellHi + 1;
+  const vtkIdType rowsHeld = output->GetNumberOfPoints() / std::max(nx, 1);
+  if (rowLo < firstRow || rowHi > firstRow + rowsHeld)
+  {
+    return false;
+  }
+  const RowRange own = ownedPointRows(request.piece, request.pieces, ny);
+
+  vtkNew<vtkPolyData> piece;
+  piece->GetFieldData()->ShallowCopy(output->GetFieldData());
+  const vtkIdType firstPoint = copyPointRows(output, piece, nx, rowLo, rowHi, firstRow);
+  copyCellRows(output, piece, nx, firstRow, firstPoint, cellLo, cellHi, band.first, band.last);
+  markPointGhosts(piece, nx, rowLo, rowHi, own.first, own.last);
   output->ShallowCopy(piece);
   return true;
 }
