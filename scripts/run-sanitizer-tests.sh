@@ -15,9 +15,9 @@ cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_C
   -DCLOTH_CORE_ONLY=ON -DCLOTH_SANITIZE=ON
 cmake --build "$build_dir" --parallel "$(nproc)"
 
-# Left out: the long physics runs, 27 of the 202 Core tests, each 17 s or more
+# Left out: the long physics runs, 28 of the 204 Core tests, each 17 s or more
 # under the sanitizers (the first 19 took 1175 s of CPU together, measured on
-# 2 cores shared with another build; the soak run and the explicit thin folds are 6-10 s in Release). The 175
+# 2 cores shared with another build; the soak run and the explicit thin folds are 6-10 s in Release). The 176
 # kept exercise every Core source file. What the runs left out add over them
 # is simulated time, not code: the same steps over seconds of simulated drape.
 # The main stage runs all of them, in Release.
@@ -40,6 +40,9 @@ slow=(
   # steps there); its wave, rejection, drop and checkpoint tests are kept.
   'Core\.TrBdf2\.(ADampedCottonDrapeReadsTheExplicitReferenceWhereBackwardEulerDoesNot|ResultDoesNotDependOnThreadCount)'
   '(Whip|ThinFold)\..*/TRBDF2'
+  # The cantilever's convergence study against the elastica (12 strips to 96
+  # segments, 15 s in Release); the cantilever's Peirce and refusal tests are kept.
+  'Core\.Cantilever\.DroopConvergesAtSecondOrderToTheHeavyElastica'
 )
 exclude=$(IFS='|'; echo "${slow[*]}")
 

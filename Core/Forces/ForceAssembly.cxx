@@ -19,6 +19,7 @@
 #include "AirResistance.h"
 #include "BendingForce.h"
 #include "BendingHysteresis.h"
+#include "HingeShare.h"
 #include "HysteresisState.h"
 #include "Parallel.h"
 #include "ShearForce.h"
@@ -354,19 +355,20 @@ struct HingeFamily
 /// hinge stands for a strip of cloth sigma wide, half of that on the first
 /// and last row (like the particle masses); likewise a warp hinge on the
 /// first and last column.
-void bendingHinge(const CentrePass& at, const Vec3& normal, const Arm& a, const Arm& b, double widthShare,
+void bendingHinge(const CentrePass& at, const Vec3& normal, const Arm& a, const Arm& b, const HingeShare& share,
   const HingeFamily& family, Vec3* slots, OmegaShare& omegaSlot, double& curvature)
 {
   const Assembly& c = at.c;
   const ArmPair pair = armPair(a.unit, a.inverseLength, b.unit, b.inverseLength);
   if (family.rigidity > 0.0)
   {
-    const HingeResponse h = hingeResponse(pair, widthShare * family.rigidity, c.sigma);
+    const double rigidity = share.elastic * family.rigidity;
+    const HingeResponse h = hingeResponse(pair, rigidity, c.sigma);
     slots[0] += h.onFirst;
     slots[1] += h.onSecond;
     if (c.stiffnessDamping > 0.0)
     {
-      const TermDamping d = hingeDamping(pair, c.stiffnessDamping * widthShare * family.rigidity,
+      const TermDamping d = hingeDamping(pair, c.stiffnessDamping * rigidity,
         at.relativeVelocity(a.end), at.relativeVelocity(b.end));
       slots[0] += d.onFirst;
       slots[1] += d.onSecond;
@@ -376,15 +378,15 @@ void bendingHinge(const CentrePass& at, const Vec3& normal, const Arm& a, const 
     at.share(omegaSlot, h.stiffnessBound, a.end, b.end);
     // B J^T J, J = (P1 / l1, -(P1 / l1 + P2 / l2), P2 / l2): |P|_F^2 = 2 per arm.
     const double l1 = pair.inverseL1, l2 = pair.inverseL2;
-    at.dampedShare(omegaSlot, widthShare * family.rigidity, 2.0 * l1 * l1, 2.0 * (l1 + l2) * (l1 + l2),
+    at.dampedShare(omegaSlot, rigidity, 2.0 * l1 * l1, 2.0 * (l1 + l2) * (l1 + l2),
       2.0 * l2 * l2, a.end, b.end);
   }
   if (family.loop)
   {
     const double branch =
       family.branches.at(at.site.p, signedCurvature(pair, normal, c.sigma), c.kt, c.hysteresis.start);
-    // The hysteretic moment (2HB/2) s, scaled by the width share.
-    const double half = 0.5 * widthShare * family.width;
+    // The hysteretic moment (2HB/2) s, scaled by the hinge's loop share.
+    const double half = 0.5 * share.loop * family.width;
     const HysteresisForces f = bendingHysteresisForces(pair, normal, half * branch,
       2.0 * half * c.hysteresisSlope, c.sigma); // dM/dK <= 2 (2HB/2) / Kt
     slots[0] += f.onFirst;
@@ -521,13 +523,13 @@ void centreTermsAt(const Assembly& c, int i, int j, RowAccumulator& acc)
   if (weftHinge)
   {
     const HingeFamily weft{ c.bendWeft, c.weftHysteresis, c.model.bendingHysteresisWeft, c.hysteresis.weft };
-    bendingHinge(at, normal, site.west, site.east, (i == 0 || i == c.ny - 1) ? 0.5 : 1.0, weft, t.weftHinge,
+    bendingHinge(at, normal, site.west, site.east, weftHingeShare(c.s, i, j), weft, t.weftHinge,
       t.weftOmegaSquared, weftCurvature);
   }
   if (warpHinge)
   {
     const HingeFamily warp{ c.bendWarp, c.warpHysteresis, c.model.bendingHysteresisWarp, c.hysteresis.warp };
-    bendingHinge(at, normal, site.south, site.north, (j == 0 || j == c.nx - 1) ? 0.5 : 1.0, warp, t.warpHinge,
+    bendingHinge(at, normal, site.south, site.north, warpHingeShare(c.s, i, j), warp, t.warpHinge,
       t.warpOmegaSquared, warpCurvature);
   }
   c.shearAngleOut[p] = shearing ? shearQuadrants(at, quadrants) : 0.0;

@@ -10,6 +10,7 @@
 #include "AirResistance.h"
 #include "ArmHessians.h"
 #include "ArmPair.h"
+#include "HingeShare.h"
 #include "Parallel.h"
 #include "ShearForce.h"
 #include "StretchDamping.h"
@@ -278,13 +279,13 @@ struct HingeFamily
 
 /// One bending hinge a-centre-b on the arms first (to a) and second (to b).
 void bendingHinge(const JacobianAssembly& c, const Centre& o, const ArmData& first, const Member& a,
-  const ArmData& second, const Member& b, double widthShare, const HingeFamily& family)
+  const ArmData& second, const Member& b, const HingeShare& share, const HingeFamily& family)
 {
   const std::size_t p = o.p;
   const bool exact = c.exact;
   const Arms arms(first.unit, first.inverseLength, second.unit, second.inverseLength);
   ArmEndBlocks j;
-  const double bend = widthShare * family.rigidity;
+  const double bend = share.elastic * family.rigidity;
   if (bend > 0.0)
   {
     addScaled(j, -bend, exact ? cosineHessian(arms) : bendVectorGaussNewton(arms));
@@ -299,7 +300,7 @@ void bendingHinge(const JacobianAssembly& c, const Centre& o, const ArmData& fir
   }
   if (family.loop)
   {
-    const double half = 0.5 * widthShare * family.width; // 2HB/2 on this hinge's width, N m / m
+    const double half = 0.5 * share.loop * family.width; // 2HB/2 on this hinge's width, N m / m
     const std::vector<double>& branches = family.branches;
     const Vec3& normal = c.forces.sheetNormal[p];
     if (exact)
@@ -328,12 +329,12 @@ void bendingHinges(const JacobianAssembly& c, const Centre& o)
   if ((c.bendWeft > 0.0 || c.weftHysteresis) && o.westArm.inverseLength > 0.0 && o.eastArm.inverseLength > 0.0)
   {
     const HingeFamily weft{ c.bendWeft, c.weftHysteresis, model.bendingHysteresisWeft, c.s.weftBranch };
-    bendingHinge(c, o, o.westArm, o.west, o.eastArm, o.east, (o.i == 0 || o.i == c.ny - 1) ? 0.5 : 1.0, weft);
+    bendingHinge(c, o, o.westArm, o.west, o.eastArm, o.east, weftHingeShare(c.s, o.i, o.j), weft);
   }
   if ((c.bendWarp > 0.0 || c.warpHysteresis) && o.southArm.inverseLength > 0.0 && o.northArm.inverseLength > 0.0)
   {
     const HingeFamily warp{ c.bendWarp, c.warpHysteresis, model.bendingHysteresisWarp, c.s.warpBranch };
-    bendingHinge(c, o, o.southArm, o.south, o.northArm, o.north, (o.j == 0 || o.j == c.nx - 1) ? 0.5 : 1.0, warp);
+    bendingHinge(c, o, o.southArm, o.south, o.northArm, o.north, warpHingeShare(c.s, o.i, o.j), warp);
   }
 }
 

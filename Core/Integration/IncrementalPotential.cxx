@@ -6,6 +6,7 @@
 #include "ArmHessians.h"
 #include "ArmPair.h"
 #include "GridStencil.h"
+#include "HingeShare.h"
 #include "HysteresisBranch.h"
 #include "ObstacleBarrier.h"
 #include "Parallel.h"
@@ -306,7 +307,7 @@ struct HingeYarn
 
 /// Hinges: elastic B (1 + e1.e2) and the loop sigma^2 (2HB/2) Phi(K - K0), of
 /// the hinge at centre p between arms a and b; its energy (J) added to `energy`.
-void bendingHinge(Term& t, const Arm& a, const Arm& b, double widthShare, const HingeYarn& yarn,
+void bendingHinge(Term& t, const Arm& a, const Arm& b, const HingeShare& share, const HingeYarn& yarn,
   const CentreInputs& c, std::size_t p, double& energy)
 {
   const ModelParameters& m = c.m;
@@ -320,7 +321,7 @@ void bendingHinge(Term& t, const Arm& a, const Arm& b, double widthShare, const 
   const ArmPair pair = armPair(a.unit, a.inverseLength, b.unit, b.inverseLength);
   t = Term{};
   t.active = true;
-  t.rigidity = widthShare * rigidity;
+  t.rigidity = share.elastic * rigidity;
   t.e1 = a.unit;
   t.e2 = b.unit;
   t.inverseL1 = a.inverseLength;
@@ -332,7 +333,7 @@ void bendingHinge(Term& t, const Arm& a, const Arm& b, double widthShare, const 
   if (loop)
   {
     const Vec3& normal = c.sheetNormal[p];
-    const double half = 0.5 * widthShare * yarn.width; // 2HB/2 on this hinge's width, N
+    const double half = 0.5 * share.loop * yarn.width; // 2HB/2 on this hinge's width, N
     const double curvature = dot(normal, pair.e1 + pair.e2) / sigma;
     const BranchPotential loopNow =
       branchPotential(yarn.branch[p], curvature - yarn.seen[p], m.bendingHysteresisTransition);
@@ -950,9 +951,9 @@ void IncrementalPotential::centrePass(const ClothState& s)
       }
       const CentreArms arms = centreArms(Segments, p, i, j, nx, ny);
       // The weft hinge (west, centre, east) and the warp hinge (south, centre,
-      // north); one on an edge row (weft) or column (warp) has half a cell's width.
-      bendingHinge(terms[0], arms.west, arms.east, (i == 0 || i == ny - 1) ? 0.5 : 1.0, weft, inputs, p, energy);
-      bendingHinge(terms[1], arms.south, arms.north, (j == 0 || j == nx - 1) ? 0.5 : 1.0, warp, inputs, p, energy);
+      // north), with their shares of the patch (HingeShare.h).
+      bendingHinge(terms[0], arms.west, arms.east, weftHingeShare(s, i, j), weft, inputs, p, energy);
+      bendingHinge(terms[1], arms.south, arms.north, warpHingeShare(s, i, j), warp, inputs, p, energy);
       if (shearing)
       {
         shearQuadrants(terms, arms, inputs, p, energy);
