@@ -46,6 +46,7 @@ CusickResult settledDrape(const MeasuredFabric& fabric, const ValidationRun& run
   scene.cusickSupportDiameter = fabric.supportDiameter;
   ModelParameters model = run.model;
   applyMaterial(fabric.material, model);
+  applyScales(run.scales, model);
   try
   {
     return runCusickTest(scene, model, run.control, run.settling);

@@ -7,6 +7,7 @@
 
 #include "CusickInstrument.h"
 #include "FabricTable.h"
+#include "Parameterization.h"
 #include "SimulationParameters.h"
 
 #include <functional>
@@ -23,6 +24,7 @@ struct ValidationRun
   StepControl control;      // the integrator and its step
   CusickSettling settling;  // when a drape is read
   ModelParameters model;    // what the table does not give (C0, contact, air, ...)
+  FabricScales scales;      // M and F, applied to each table's fabric as to any fabric in use
 };
 
 struct FabricValidation

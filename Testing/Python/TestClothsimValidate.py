@@ -1,7 +1,8 @@
 """clothsim --validate end to end on three fabrics of a measured table, on a
 coarse grid: every fabric is run and settles, the reported mean absolute
 error and rank correlation are those of the reported rows (recomputed here),
-and scripts/plot-validation.py turns the report into a PNG."""
+the fabric scales (--M, --F) apply to the tables' fabrics as to any fabric in
+use, and scripts/plot-validation.py turns the report into a PNG."""
 import json
 import os
 import subprocess
@@ -34,6 +35,16 @@ mae = sum(abs(r["simulated_dc"] - r["measured_dc"]) for r in rows) / len(rows)
 check(abs(mae - report["mean_absolute_error"]) < 1e-8, "MAE %r, recomputed %r" % (report["mean_absolute_error"], mae))
 rho = spearman([r["simulated_dc"] for r in rows], [r["measured_dc"] for r in rows])
 check(abs(rho - report["rank_correlation"]) < 1e-8, "rank correlation %r, recomputed %r" % (report["rank_correlation"], rho))
+# --F 0 takes the shear out of every table fabric: a weave free to shear
+# drapes into a cone, far lower (it was ignored before, silently).
+unsheared = subprocess.run([clothsim, "--validate", table, "--resolution", "15", "15", "--duration", "4",
+                            "--threads", "1", "--quiet", "--F", "0"], capture_output=True, text=True)
+check(unsheared.returncode == 0, "clothsim --F 0 failed: %s" % unsheared.stderr[-2000:])
+if unsheared.returncode == 0:
+    free = json.loads(unsheared.stdout.strip().splitlines()[-1])["fabrics"]
+    check(all(f["simulated_dc"] < r["simulated_dc"] - 0.02 for f, r in zip(free, rows)),
+          "--F 0 must lower every DC: %r against %r" % ([f["simulated_dc"] for f in free],
+                                                        [r["simulated_dc"] for r in rows]))
 # The scatter plot of the report.
 with tempfile.TemporaryDirectory() as folder:
     report_path, png = os.path.join(folder, "report.json"), os.path.join(folder, "report.png")
