@@ -314,7 +314,7 @@ void settleFabricOptions(
 /// The run's own numeric options as given, checked once parsed.
 struct RunText
 {
-  std::string threads, overhang, segments, checkResolution;
+  std::string threads, overhang, segments, checkResolution, inputBand;
 };
 
 /// The run's own options (not properties of the source).
@@ -347,6 +347,12 @@ void addRunOptions(CLI::App& app, Options& options, RunText& text)
     ->group(group);
   app.add_option("--check-resolution", text.checkResolution, "--validate: each fabric again at this resolution (convergence)")
     ->type_name("N")
+    ->group(group);
+  app.add_option("--input-band", text.inputBand,
+       "--validate: each fabric again with its bending and shear rigidity (B, 2HB, G, 2HG) times 1 - F and "
+       "1 + F, at --resolution, for the DC band its input uncertainty spans (0.1: the 10 % used where a table "
+       "gives no repeatability); reports band_dc and whether the measured DC lies inside it")
+    ->type_name("F")
     ->group(group);
   const std::string strip = "Cantilever scene (uses the weft bending k, --areal-density, --c0, the step "
                             "options and --threads; writes no files)";
@@ -384,6 +390,18 @@ void settleRunOptions(const CLI::App& app, const RunText& text, Options& options
   if (app.count("--check-resolution"))
   {
     options.checkResolution = parseInteger("--check-resolution", text.checkResolution);
+  }
+  if (app.count("--input-band"))
+  {
+    options.inputBand = parseNumber("--input-band", text.inputBand);
+    if (!(options.inputBand >= 0.0 && options.inputBand < 1.0))
+    {
+      throw UsageError("--input-band must be a fraction in [0, 1) (0.1: B and G 10 % down and up)");
+    }
+    if (options.validate.empty())
+    {
+      throw UsageError("--input-band widens the drape validation: give it with --validate FILE.csv");
+    }
   }
   options.write = app.count("--no-output") == 0 || app.count("--output") > 0;
   if (options.scene == "cantilever")

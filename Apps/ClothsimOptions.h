@@ -32,6 +32,7 @@ struct Options
   bool settle = false;   // cusick: read the drape once settled, not at --duration
   std::vector<std::string> validate; // --validate: the measured fabric tables to run
   int checkResolution = 0; // --check-resolution: each fabric again at this one
+  double inputBand = 0.0;  // --input-band: B and G times 1 -/+ this for each fabric's DC band
   bool help = false;     // --help: the text is in helpText
   std::string helpText;
 };

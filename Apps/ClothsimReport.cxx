@@ -168,6 +168,10 @@ Json validationFigures(const std::vector<std::string>& paths, const cloth::Valid
     f["measured_dc"] = number(v.measured);
     f["simulated_dc"] = number(v.simulated);
     f["check_dc"] = number(v.checked);
+    const bool band = run.inputBand > 0.0;
+    f["softer_stiffer_dc"] = band ? Json::array({ number(v.softer), number(v.stiffer) }) : Json(nullptr);
+    f["band_dc"] = band ? Json::array({ number(v.bandLow()), number(v.bandHigh()) }) : Json(nullptr);
+    f["inside_band"] = band ? Json(v.insideBand()) : Json(nullptr);
     f["measured_nodes"] = v.measuredNodes >= 0 ? Json(v.measuredNodes) : Json(nullptr);
     f["nodes"] = v.nodes;
     f["settled"] = v.settled;
@@ -185,6 +189,8 @@ Json validationFigures(const std::vector<std::string>& paths, const cloth::Valid
   figures["settled_count"] = settled;
   figures["mean_absolute_error"] = number(summary.all.meanAbsoluteError);
   figures["rank_correlation"] = number(summary.all.rankCorrelation);
+  figures["input_band"] = run.inputBand > 0.0 ? Json(run.inputBand) : Json(nullptr);
+  figures["inside_band_count"] = run.inputBand > 0.0 ? Json(summary.all.insideBand) : Json(nullptr);
   Json tables = Json::array();
   for (const cloth::ValidationFigures& t : summary.tables)
   {
@@ -193,6 +199,7 @@ Json validationFigures(const std::vector<std::string>& paths, const cloth::Valid
     table["fabric_count"] = t.fabricCount;
     table["mean_absolute_error"] = number(t.meanAbsoluteError);
     table["rank_correlation"] = number(t.rankCorrelation);
+    table["inside_band_count"] = run.inputBand > 0.0 ? Json(t.insideBand) : Json(nullptr);
     tables.push_back(table);
   }
   figures["tables"] = tables;

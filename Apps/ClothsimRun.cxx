@@ -264,6 +264,7 @@ int runValidation(const Options& options, vtkClothSimulation* source, int thread
     run.control = cloth::stepControl(source);
     run.model = cloth::modelParameters(source);
     run.scales = { source->GetM(), source->GetF() };
+    run.inputBand = options.inputBand;
     run.settling.maxTime = source->GetDuration();
     summary = cloth::validateDrape(tables, run, [&](const cloth::FabricValidation& v) {
       if (!options.quiet)

@@ -1,9 +1,11 @@
 #!/usr/bin/python3
 """Scatter plot of clothsim --validate reports: simulated against measured
 drape coefficient, one colour per table, with the 1:1 line, the check
-resolution's DC as crosses, and each table's mean absolute error, rank
-correlation and resolution in the legend (the title has the figures over all
-the fabrics of a single report). Usage:
+resolution's DC as crosses, the input band (--input-band: the DC with B and
+G moved down and up) as a vertical bar through each point, and each table's
+mean absolute error, rank correlation, resolution and the fabrics inside
+their band in the legend (the title has the figures over all the fabrics of
+a single report). Usage:
     plot-validation.py REPORT.json [REPORT.json ...] OUT.png
 (Debian's python3-matplotlib, no display needed)."""
 import json
@@ -46,7 +48,14 @@ def plot_table(ax, colour, table, rows, figures, report):
     if figures:
         label += " (%d: MAE %s, rho %s)" % (figures["fabric_count"], figure(figures["mean_absolute_error"], 3),
                                            figure(figures["rank_correlation"], 2))
+    banded = [r for r in rows if r.get("band_dc") is not None]
+    if figures and figures.get("inside_band_count") is not None:
+        label += ", %d inside their band (B, G +/- %.0f %%)" % (figures["inside_band_count"],
+                                                              100.0 * report["input_band"])
     ax.scatter([r["measured_dc"] for r in rows], [r["simulated_dc"] for r in rows], s=18, color=colour, label=label)
+    for r in banded:
+        low, high = sorted(r["band_dc"])
+        ax.plot([r["measured_dc"]] * 2, [low, high], color=colour, linewidth=1.2, alpha=0.7)
     checked = [(r["measured_dc"], r["check_dc"]) for r in rows if r.get("check_dc") is not None]
     if checked:
         ax.scatter([m for m, _ in checked], [c for _, c in checked], s=14, marker="x", color=colour, linewidths=0.8,

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <stdexcept>
 
 namespace cloth
 {
@@ -36,8 +37,10 @@ std::vector<double> ranks(const std::vector<double>& v)
   return rank;
 }
 
-/// The settled Cusick DC of one fabric at a resolution.
-CusickResult settledDrape(const MeasuredFabric& fabric, const ValidationRun& run, int resolution)
+/// The settled Cusick DC of one fabric at a resolution, its bending and
+/// shear rigidity further times `rigidityFactor` (the input band).
+CusickResult settledDrape(
+  const MeasuredFabric& fabric, const ValidationRun& run, int resolution, double rigidityFactor = 1.0)
 {
   SceneParameters scene;
   scene.kind = SceneKind::Cusick;
@@ -46,7 +49,10 @@ CusickResult settledDrape(const MeasuredFabric& fabric, const ValidationRun& run
   scene.cusickSupportDiameter = fabric.supportDiameter;
   ModelParameters model = run.model;
   applyMaterial(fabric.material, model);
-  applyScales(run.scales, model);
+  FabricScales scales = run.scales;
+  scales.M *= rigidityFactor;
+  scales.F *= rigidityFactor;
+  applyScales(scales, model);
   try
   {
     return runCusickTest(scene, model, run.control, run.settling);
@@ -67,6 +73,10 @@ FabricValidation validateFabric(const MeasuredFabric& fabric, const std::string&
   v.simulated = reading.reading.coefficient;
   v.checked = run.checkResolution > 0 ? settledDrape(fabric, run, run.checkResolution).reading.coefficient
                                       : std::numeric_limits<double>::quiet_NaN();
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  const double band = run.inputBand;
+  v.softer = band > 0.0 ? settledDrape(fabric, run, run.resolution, 1.0 - band).reading.coefficient : none;
+  v.stiffer = band > 0.0 ? settledDrape(fabric, run, run.resolution, 1.0 + band).reading.coefficient : none;
   v.measuredNodes = fabric.nodes;
   v.nodes = reading.reading.nodes;
   v.settled = reading.settled;
@@ -104,6 +114,7 @@ ValidationFigures validationFigures(const std::vector<FabricValidation>& fabrics
     measured.push_back(v.measured);
     simulated.push_back(v.simulated);
     errorSum += std::abs(v.simulated - v.measured);
+    figures.insideBand += v.insideBand() ? 1 : 0;
   }
   figures.fabricCount = static_cast<int>(measured.size());
   figures.meanAbsoluteError = measured.empty() ? std::numeric_limits<double>::quiet_NaN()
@@ -115,6 +126,10 @@ ValidationFigures validationFigures(const std::vector<FabricValidation>& fabrics
 ValidationSummary validateDrape(const std::vector<FabricTable>& tables, const ValidationRun& run,
   const std::function<void(const FabricValidation&)>& progress)
 {
+  if (!(run.inputBand >= 0.0 && run.inputBand < 1.0))
+  {
+    throw std::invalid_argument("the input band must be a fraction in [0, 1) of B and G");
+  }
   ValidationSummary summary;
   for (const FabricTable& table : tables)
   {

@@ -10,6 +10,7 @@
 #include "Parameterization.h"
 #include "SimulationParameters.h"
 
+#include <algorithm>
 #include <functional>
 #include <string>
 #include <vector>
@@ -25,6 +26,13 @@ struct ValidationRun
   CusickSettling settling;  // when a drape is read
   ModelParameters model;    // what the table does not give (C0, contact, air, ...)
   FabricScales scales;      // M and F, applied to each table's fabric as to any fabric in use
+  // The input band: each fabric again with its bending and shear rigidity
+  // (B and 2HB, G and 2HG) times 1 - inputBand and 1 + inputBand, at the
+  // run's resolution, for the DC band its input uncertainty spans (0: none;
+  // in [0, 1)). A fabric is reproduced when its measured DC lies in its band.
+  // The band is the range of the three DCs: the drape is not monotonic in B
+  // and G where the number of folds changes.
+  double inputBand = 0.0;
 };
 
 struct FabricValidation
@@ -34,6 +42,13 @@ struct FabricValidation
   double measured = 0.0;  // DC
   double simulated = 0.0; // DC, settled
   double checked = 0.0;   // DC at the check resolution (NaN: none)
+  double softer = 0.0;    // DC with B and G times 1 - inputBand (NaN: no band)
+  double stiffer = 0.0;   // DC with B and G times 1 + inputBand (NaN: no band)
+  /// The band: the lowest and highest of the simulated, softer and stiffer DC.
+  double bandLow() const { return std::min({ simulated, softer, stiffer }); }
+  double bandHigh() const { return std::max({ simulated, softer, stiffer }); }
+  /// The measured DC lies in the band (false without one: NaN compares false).
+  bool insideBand() const { return measured >= bandLow() && measured <= bandHigh(); }
   int measuredNodes = -1;
   int nodes = 0;
   bool settled = false;
@@ -47,6 +62,7 @@ struct ValidationFigures
   int fabricCount = 0;
   double meanAbsoluteError = 0.0; // |simulated - measured| over the fabrics
   double rankCorrelation = 0.0;   // Spearman's, simulated against measured
+  int insideBand = 0;             // fabrics whose measured DC lies in their input band
 };
 
 struct ValidationSummary
