@@ -102,3 +102,60 @@ TEST(ShearForce, UnshearedWeaveFeelsNothing)
   }
   EXPECT_NEAR(summary.shearEnergy, 0.0, 1e-20);
 }
+
+namespace
+{
+/// A 3 cm square weave of spacing sigma bent without stretch or shear onto a
+/// cylinder of radius r whose axis lies at `axisAngle` (rad) to the weft: an
+/// isometry, so the continuum has no shear energy. Returns the discrete
+/// model's shear energy over its bending energy.
+double spuriousShearOverBending(double sigma, double r, double axisAngle)
+{
+  ModelParameters model;
+  model.arealDensity = 0.0837; // Petrak F2: W, the geometric mean of its FAST B, and its G
+  model.bendingRigidityWeft = model.bendingRigidityWarp = 1.52e-6;
+  model.shearRigidity = 16.0;
+  model.gravity = Vec3{ 0.0, 0.0, 0.0 };
+  const int n = static_cast<int>(std::lround(0.03 / sigma)) + 1;
+  ClothState s = restingState(ClothGrid{ n, n, sigma }, model.arealDensity);
+  const double c = std::cos(axisAngle), sn = std::sin(axisAngle);
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      const double u = j * sigma - 0.015, v = i * sigma - 0.015;
+      const double along = c * u + sn * v, across = (-sn * u + c * v) / r; // arc angle around the axis
+      const double y = r * std::sin(across);
+      const std::size_t p = s.grid.index(i, j);
+      s.x[p] = c * along - sn * y;
+      s.y[p] = sn * along + c * y;
+      s.z[p] = r * (1.0 - std::cos(across));
+    }
+  }
+  ForceField forces;
+  const ForceSummary energy = computeForces(s, model, 0.0, forces);
+  return energy.shearEnergy / energy.bendingEnergy;
+}
+} // namespace
+
+TEST(ShearForce, ABiasFoldLocksAsTheFourthPowerOfTheSpacing)
+{
+  // The quadrants measure the angle between chords, not between the yarns'
+  // tangents: bent across the yarns, a weave that does not shear reads a
+  // shear angle of order (sigma / r)^2, and its shear energy over its bending
+  // energy is of order (G / B) sigma^4 / r^2. Measured on a 5 mm fold of F2
+  // at 45 degrees: 6.6 at sigma 5 mm (61 x 61 across a 30 cm Cusick specimen),
+  // 0.39 at 2.5 mm, 0.12 at 1.875 mm (161 x 161). A fold along a yarn reads none.
+  const double r = 0.005;
+  for (double sigma : { 0.005, 0.0025 })
+  {
+    EXPECT_LT(spuriousShearOverBending(sigma, r, 0.0), 1e-9) << "a fold along the warp shears nothing";
+  }
+  const double bias = cloth::Pi / 4.0;
+  const double coarse = spuriousShearOverBending(0.005, r, bias);
+  const double fine = spuriousShearOverBending(0.0025, r, bias);
+  const double finer = spuriousShearOverBending(0.00125, r, bias);
+  EXPECT_NEAR(coarse, 6.6, 0.5) << "the lock at 61 x 61";
+  EXPECT_NEAR(std::log2(coarse / fine), 4.0, 0.4);
+  EXPECT_NEAR(std::log2(fine / finer), 4.0, 0.4);
+}
