@@ -237,6 +237,12 @@ add_test(NAME Apps.ClothsimValidate
     "${CMAKE_SOURCE_DIR}/Testing/Data/validation/three-fabrics.csv"
     "${CMAKE_SOURCE_DIR}/scripts/plot-validation.py")
 
+# The validation's convergence study (scripts/converge-validation.py).
+add_test(NAME Apps.ConvergeValidation
+  COMMAND "${SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestConvergeValidation.py" $<TARGET_FILE:clothsim>
+    "${CMAKE_SOURCE_DIR}/Testing/Data/validation/three-fabrics.csv"
+    "${CMAKE_SOURCE_DIR}/scripts/converge-validation.py")
+
 # Every scene x every integrator x {custom, cotton} through clothsim at its
 # defaults (9 x 9, 0.2 s): each runs, or is refused up front with a reason
 # (issue 28; Plugin.ClothDefaultsMatrix does the same through the source).
