@@ -390,6 +390,10 @@ void settleRunOptions(const CLI::App& app, const RunText& text, Options& options
   if (app.count("--check-resolution"))
   {
     options.checkResolution = parseInteger("--check-resolution", text.checkResolution);
+    if (options.validate.empty())
+    {
+      throw UsageError("--check-resolution reruns the drape validation: give it with --validate FILE.csv");
+    }
   }
   if (app.count("--input-band"))
   {

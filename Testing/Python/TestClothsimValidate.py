@@ -59,9 +59,9 @@ for k, r in enumerate(rows):
     low, high = r["band_dc"]
     check(r["inside_band"] == (low <= r["measured_dc"] <= high), "%s: inside_band %r" % (r["fabric"], r["inside_band"]))
 check(report["inside_band_count"] == sum(r["inside_band"] for r in rows), "inside_band_count %r" % report)
-for wrong in (["--input-band", "1.5", "--validate", table], ["--input-band", "0.1"]):
+for wrong in (["--input-band", "1.5", "--validate", table], ["--input-band", "0.1"], ["--check-resolution", "21"]):
     refused = subprocess.run([clothsim] + wrong, capture_output=True, text=True)
-    check(refused.returncode == 2 and "--input-band" in refused.stderr,
+    check(refused.returncode == 2 and wrong[0] in refused.stderr,
           "%r: exit %d, %s" % (wrong, refused.returncode, refused.stderr[-300:]))
 # --F 0 takes the shear out of every table fabric: a weave free to shear
 # drapes into a cone, far lower (it was ignored before, silently).
