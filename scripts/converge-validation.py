@@ -17,11 +17,14 @@ and the MAE and rank correlation of the converged readings; the last line is
 the whole study as JSON. Options after -- go to clothsim (default
 --duration 8)."""
 import json
-import math
 import os
 import subprocess
 import sys
 import tempfile
+
+# Spearman's rank correlation as clothsim computes it (ties at their mean rank).
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Data", "examples"))
+from rank_correlation import spearman  # noqa: E402
 
 def specimen_diameter(columns, values):
     """The specimen's diameter in m from a "specimen [cm]" (or [mm], [m]) column; 0.30 without one."""
@@ -83,14 +86,6 @@ def converged(spacings, dcs):
     return f[-1], max(f) - min(f), None
 
 
-def ranks(values):
-    order = sorted(range(len(values)), key=lambda k: values[k])
-    rank = [0.0] * len(values)
-    for position, k in enumerate(order):
-        rank[k] = position + 1.0
-    return rank
-
-
 def main(argv):
     options = ["--duration", "8"]
     if "--" in argv:
@@ -120,13 +115,9 @@ def main(argv):
     measured = [s["measured_dc"] for s in study]
     simulated = [s["converged_dc"] for s in study]
     mae = sum(abs(a - b) for a, b in zip(simulated, measured)) / len(study)
-    ra, rb = ranks(simulated), ranks(measured)
-    mean = 0.5 * (len(study) + 1)
-    sab = sum((a - mean) * (b - mean) for a, b in zip(ra, rb))
-    saa = sum((a - mean) ** 2 for a in ra)
-    sbb = sum((b - mean) ** 2 for b in rb)
-    rho = sab / math.sqrt(saa * sbb) if saa > 0 and sbb > 0 else float("nan")
-    print("converged: MAE %.3f, rank correlation %.2f over %d fabrics" % (mae, rho, len(study)))
+    rho = spearman(simulated, measured)  # None where undefined, as clothsim's NaN
+    print("converged: MAE %.3f, rank correlation %s over %d fabrics"
+          % (mae, "n/a" if rho is None else "%.2f" % rho, len(study)))
     print(json.dumps({"table": table, "fabrics": study, "mean_absolute_error": mae, "rank_correlation": rho}))
 
 
